@@ -1,29 +1,24 @@
 """decel: the nonlinear payload decelerator of Lyons et al. (2014), as tested models.
 
-Submodules (each small and single-topic):
+The package is layered; each layer imports only from the layers above it in this list
+(``tests/test_layers.py`` walks the import graph and fails on an import the other way):
 
-- :mod:`decel.shell`      complete spherical shell modes; re-exports the contact constants
-- :mod:`decel.contact`    Pauchard-Rica contact energies, forces, e_c, friction work, impact time
-- :mod:`decel.exact`      exact (mpmath) solutions of the phase I and phase II oscillators
-  (:mod:`~decel.exact_phase1`, :mod:`~decel.exact_phase2`, :mod:`~decel.exact_oscillator`,
-  :mod:`~decel.exact_quadrature`)
-- :mod:`decel.springs`    the four-spring payload suspension (:mod:`~decel.suspension_static`,
-  :mod:`~decel.suspension_oscillation`)
-- :mod:`decel.params`     the frozen parameter dataclass of a drop
-- :mod:`decel.model`      pure right-hand sides of the coupled model, variants "paper"/"consistent"
-- :mod:`decel.integrate`  the Dormand-Prince segment integrator with guard events
-- :mod:`decel.drop`       event-driven :func:`simulate` and its result; :mod:`decel.energy`
-- :mod:`decel.sweep`      many drops over a parameter grid, batched (:mod:`decel.batch`,
-  :mod:`~decel.batch_model`, :mod:`~decel.batch_rk`, :mod:`~decel.batch_events`,
-  :mod:`~decel.batch_peaks`); :mod:`decel.synchrony`, :mod:`decel.phases`
-- :mod:`decel.report`, :mod:`decel.plotting`, :mod:`decel.figures`, :mod:`decel.exercises`
-  the book's tables, shared plots, chapter figures and exercise checkers
-- :mod:`decel.linearize`  linearization and characteristic polynomials
-- :mod:`decel.paper_sets` the paper's parameter sets behind ``decel.presets``
-- :mod:`decel.ledger`     the ledger of the paper's numeric claims behind ``decel.claims``
-- :mod:`decel.symbolic`   SymPy derivations used by the book and the tests
+1. physics of the parts: :mod:`decel.shell` (complete spherical shell modes),
+   :mod:`decel.contact` (Pauchard-Rica contact energies and forces), :mod:`decel.springs`
+   (the four-spring payload suspension), :mod:`decel.exact` (mpmath exact solutions of the
+   contact oscillators) and :mod:`decel.symbolic` (their SymPy derivations);
+2. the coupled model, :mod:`decel.model`: parameters, pure right-hand sides in the variants
+   ``"paper"`` and ``"consistent"``, the event table, the energy budget, linearization;
+3. solving, :mod:`decel.solvers`: the Dormand-Prince stepper, :func:`simulate` (one drop,
+   event-driven), :func:`sweep` and :func:`sweep_points` (many drops, batched);
+4. analysis of runs, :mod:`decel.analysis`: impact phases, phase locking, ground models,
+   dissipation rates;
+5. the paper, :mod:`decel.paper`: parameter sets (``decel.presets``), claims, the ledger
+   (``decel.claims``), the report;
+6. the book's layer: :mod:`decel.figures`, :mod:`decel.exercises`, :mod:`decel.widgets`.
 
-Importing decel does no computation: presets and claims are evaluated when asked for.
+``python -m decel.bench`` is a tool on top of all of them. Importing decel does no
+computation: presets and claims are evaluated when asked for.
 
 Examples
 --------
@@ -33,18 +28,17 @@ Examples
 'success'
 """
 
-from .drop import DropResult, SolverError, simulate
-from .ledger import Ledger
-from .paper_claims import all_claims
-from .paper_sets import PresetMap
-from .params import DropParams, impact_speed
-from .sweep import SweepResult, sweep, sweep_points
+from decel import contact, exact, shell, springs
+from decel.model import DropParams, impact_speed
+from decel.paper.claims import LEDGER
+from decel.paper.presets import PRESETS
+from decel.solvers import DropResult, SolverError, SweepResult, simulate, sweep, sweep_points
 
-presets = PresetMap()
-claims = Ledger(all_claims)
+presets = PRESETS
+claims = LEDGER
 
 __all__ = [
     "simulate", "DropResult", "DropParams", "SolverError", "impact_speed", "presets", "claims",
-    "sweep", "sweep_points", "SweepResult",
+    "sweep", "sweep_points", "SweepResult", "contact", "exact", "shell", "springs",
 ]
 __version__ = "0.1.0"

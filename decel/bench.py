@@ -23,15 +23,22 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import time
+from pathlib import Path
 
+import nbformat
 import numpy as np
+import yaml
+from nbclient import NotebookClient
 from scipy.integrate import solve_ivp
 
-from .drop import simulate
-from .model import Mode, rhs
-from .paper_sets import PresetMap
-from .springs import force_derivative
+from decel.paper.presets import CONTOUR_K_RANGE, CONTOUR_PANELS, CONTOUR_T_END, PresetMap
+from decel.solvers.drop import simulate
+from decel.solvers.naive import solve_with_sign
+from decel.solvers.sweeps import sweep_points
+from decel.springs import force_derivative
+from decel.widgets import drop_explorer
 
 _T_END = 0.3  # simulated span [s]
 _RTOL = 1e-8  # relative tolerance of the benchmark [-]
@@ -58,20 +65,6 @@ def linear_reference(p, kc: float, ks: float, t_end: float, rtol: float):
 
     atol = [rtol * s for s in (p.L0, p.V0, p.L0, p.V0)]
     return solve_ivp(fun, (0.0, t_end), [0.0, -p.V0, 0.0, -p.V0], rtol=rtol, atol=atol)
-
-
-def _naive(p, t_span: float):
-    """Plain solve_ivp with sign() Coulomb terms and the contact switch inside the rhs."""
-
-    def fun(t, y):
-        Z, Zd, z, zd = y[:4]
-        contact = 0.0 <= Z <= p.L0
-        mode = Mode(contact, 1, int(np.sign(Zd)) or 1, int(np.sign(zd)) or 1)
-        return rhs(t, list(y), p, mode, "consistent")
-
-    from .drop import initial_state
-
-    return solve_ivp(fun, (0.0, t_span), initial_state(p), rtol=_RTOL, atol=_RTOL * 1e-3)
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -123,7 +116,7 @@ def main(argv: list[str] | None = None) -> None:
         _part2_build_bench()
     if args.naive > 0.0:
         t0 = time.perf_counter()
-        s = _naive(p, args.naive)
+        s = solve_with_sign(p, t_span=args.naive)
         el = time.perf_counter() - t0
         print(f"naive solve_ivp with sign() over {args.naive} s: {el:.2f} s, nfev = {s.nfev}, "
               f"status = {s.status}")
@@ -131,9 +124,6 @@ def main(argv: list[str] | None = None) -> None:
 
 def _grid_bench(n_k: int) -> None:
     """The contour figure's grid: one batched call on both cores against a loop of drops."""
-    from .paper_sets import CONTOUR_K_RANGE, CONTOUR_PANELS, CONTOUR_T_END
-    from .sweep import sweep_points
-
     presets = PresetMap()
     ks = np.linspace(*CONTOUR_K_RANGE, n_k)
     points = [presets[name].replace(k=float(k)) for name in CONTOUR_PANELS for k in ks]
@@ -161,9 +151,7 @@ def _widget_bench(n_updates: int = 20) -> None:
     """Median time of one drop-explorer update (simulate + redraw + PNG + readout), driven by
     setting a slider programmatically ``n_updates`` times to new values: k by +-20 % (axis
     limits mostly kept: blitted redraws), then H over 1-4 m (limits change: full redraws)."""
-    import os
 
-    from .widgets import drop_explorer
 
     box = drop_explorer()
     for name, lo, hi in (("k", 0.8 * box.controls["k"].value, 1.2 * box.controls["k"].value),
@@ -187,15 +175,9 @@ def _widget_bench(n_updates: int = 20) -> None:
 
 def _part2_build_bench() -> None:
     """Execute every notebook of the toc's part II afresh (no cache) and time each one.
-
     This is the execution a clean build of part II performs (the Sphinx rendering on top of
     it takes a few seconds); run from the repository root.
     """
-    from pathlib import Path
-
-    import nbformat
-    import yaml
-    from nbclient import NotebookClient
 
     toc_path = Path("_toc.yml")
     if not toc_path.exists():

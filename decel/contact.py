@@ -20,7 +20,7 @@ import math
 import numpy as np
 from scipy.optimize import brentq
 
-from . import _validate as v
+from decel import _validate as v
 
 __all__ = [
     "force_coefficients",

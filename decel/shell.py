@@ -34,9 +34,9 @@ from numbers import Integral
 
 import numpy as np
 
-from . import _validate as v
-from .constants import SHEAR_FACTOR
-from .contact import critical_deflection, force_coefficients
+from decel import _validate as v
+from decel.constants import SHEAR_FACTOR
+from decel.contact import critical_deflection, force_coefficients
 
 #: the complete-sphere benchmark of Code_Aster validation case SDLS07 (V2.03.007, section 2.2):
 #: steel shell, E [Pa], rho [kg/m^3], nu [-], R [m], h [m]

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 import decel
-from decel.batch import run_lanes
-from decel.batch_model import LaneParams
-from decel.batch_model import rhs as vrhs
-from decel.model import N_STATE, Mode, rhs
-from decel.sweep import sweep
+from decel.model.equations import N_STATE, Mode, rhs
+from decel.solvers.batch.lanes import run_lanes
+from decel.solvers.batch.model import LaneParams
+from decel.solvers.batch.model import rhs as vrhs
+from decel.solvers.sweeps import sweep
 
 PRESETS = ["energy-balance", "concrete-2m", "contour-eps6000-H10-damped", "empty-concrete"]
 # Lanes take the same steps as decel.simulate; only the order of the floating-point sums of
@@ -144,7 +144,7 @@ def test_sweep_validation_messages():
         sweep(base, over={"k": [1.0]}, t_end=0.1, t_eval=[0.0, 0.2])
     with pytest.raises(ValueError, match="variant = 'exact': unknown"):
         sweep(base, over={"k": [1.0]}, t_end=0.1, variant="exact")
-    with pytest.raises(ValueError, match="must be a decel.params.DropParams"):
+    with pytest.raises(ValueError, match="must be a decel.DropParams"):
         sweep({"k": 1.0}, over={"k": [1.0]}, t_end=0.1)
 
 

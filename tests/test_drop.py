@@ -1,4 +1,5 @@
-"""Tests of decel.drop.simulate: closed forms, conservation, budget closure, events, validation.
+"""Tests of decel.solvers.drop.simulate: closed forms, conservation, budget closure, events,
+validation.
 
 Every expected value is computed here from physics (free fall, a linear spring with gravity,
 energy conservation, scipy's solve_ivp), never copied from a run of simulate.
@@ -16,10 +17,10 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 from decel import contact, springs
-from decel.drop import DropResult, simulate
-from decel.energy import DISSIPATION_KEYS
-from decel.model import N_STATE, VARIANTS, forces, rhs
-from decel.params import UNITS, DropParams
+from decel.model.energy import DISSIPATION_KEYS
+from decel.model.equations import N_STATE, VARIANTS, forces, rhs
+from decel.model.params import UNITS, DropParams
+from decel.solvers.drop import DropResult, simulate
 
 NO_DISSIPATION = dict(A=0.0, B=0.0, Delta=0.0, Ba=0.0, alpha=0.0, delta=0.0)
 
@@ -452,7 +453,7 @@ def test_simulate_rejects_bad_rtol(rtol):
 
 @pytest.mark.parametrize("params", [None, {"M": 1.0}, "DropParams()"])
 def test_simulate_rejects_non_dropparams(params):
-    with pytest.raises(ValueError, match=r"params = .*: must be a decel.params.DropParams"):
+    with pytest.raises(ValueError, match=r"params = .*: must be a decel.DropParams"):
         simulate(params, t_end=0.01)
 
 

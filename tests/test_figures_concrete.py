@@ -1,6 +1,6 @@
-"""Tests of decel.figures.concrete, decel.exercises.concrete and decel.claim_sets.concrete.
+"""Tests of decel.figures.concrete, decel.exercises.concrete and decel.paper.claims.concrete.
 
-Figures plot the runs' data (the stripe is Z +- wall, phases come from decel.phases); the
+Figures plot the runs' data (the stripe is Z +- wall, phases come from decel.analysis.phases); the
 stage, swing, rest and opposition measures are checked on constructed or closed-form cases;
 the claims carry the printed numbers and compute statuses; the exercise checkers accept their
 computed answers and reject wrong ones; bad arguments raise ValueErrors naming them.
@@ -16,11 +16,11 @@ import pytest
 from matplotlib.figure import Figure
 
 import decel
-from decel import phases
-from decel.claim_sets import concrete as cc
+from decel.analysis import phases
 from decel.exercises import check
 from decel.exercises import concrete as ex
 from decel.figures import concrete as figs
+from decel.paper.claims import concrete as cc
 
 P = decel.presets["concrete-2m"]
 
@@ -39,7 +39,7 @@ def runs():
 
 def test_rattle_space_geometry():
     wall, clearance = figs.rattle_space(P)
-    h = decel.paper_sets.PRINTED_SHELL["h"]
+    h = decel.paper.presets.PRINTED_SHELL["h"]
     assert wall == pytest.approx(P.L0 - h, rel=1e-12)
     assert wall - clearance == pytest.approx(figs.R_PERP - h - P.l1, rel=1e-12)
 

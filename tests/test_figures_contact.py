@@ -13,7 +13,7 @@ from decel import contact, exact
 from decel.exercises import check
 from decel.exercises import contact as ex
 from decel.figures import contact as fc
-from decel.paper_sets import PRINTED_SHELL as S
+from decel.paper.presets import PRINTED_SHELL as S
 
 A, B, C = contact.force_coefficients(E=S["E"], h=S["h"], R=S["R"], nu=S["nu"])
 EC = contact.critical_deflection(h=S["h"], nu=S["nu"])

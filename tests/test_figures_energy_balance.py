@@ -1,4 +1,4 @@
-"""Tests of decel.figures.energy_balance, decel.claim_sets.energy_balance and
+"""Tests of decel.figures.energy_balance, decel.paper.claims.energy_balance and
 decel.exercises.energy_balance.
 
 Physics checked: the channel powers integrate to the budget's quadrature states and take
@@ -18,12 +18,12 @@ import pytest
 from matplotlib.figure import Figure
 
 from decel import presets, simulate
-from decel.claim_sets import energy_balance as cs
-from decel.energy import DISSIPATION_KEYS
 from decel.exercises import check
 from decel.exercises import energy_balance as ex
 from decel.figures import energy_balance as figs
-from decel.ledger import STATUSES
+from decel.model.energy import DISSIPATION_KEYS
+from decel.paper.claims import energy_balance as cs
+from decel.paper.ledger import STATUSES
 
 EB = presets["energy-balance"]
 

@@ -8,10 +8,10 @@ import pytest
 from matplotlib.figure import Figure
 
 import decel
-from decel import ground as gr
 from decel.exercises import check
 from decel.exercises import ground_types as ex
 from decel.figures import ground_types as fg
+from decel.paper import grounds as gr
 
 
 @pytest.fixture(autouse=True)

@@ -19,9 +19,9 @@ import decel  # noqa: E402
 from decel.exercises import check  # noqa: E402
 from decel.exercises.introduction import EXERCISES  # noqa: E402
 from decel.figures import introduction as fi  # noqa: E402
-from decel.ledger import STATUSES  # noqa: E402
-from decel.plotting import STATUS_COLOURS, VARIANT_COLOURS  # noqa: E402
-from decel.report import claims_table  # noqa: E402
+from decel.figures.style import STATUS_COLOURS, VARIANT_COLOURS  # noqa: E402
+from decel.paper.ledger import STATUSES  # noqa: E402
+from decel.paper.report import claims_table  # noqa: E402
 
 
 @pytest.fixture(autouse=True)

@@ -15,11 +15,11 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from decel import linearize as lin
 from decel import presets
 from decel.exercises import check
 from decel.exercises import linearization as ex
 from decel.figures import linearization as figs
+from decel.model import linearize as lin
 
 
 @pytest.fixture(autouse=True)

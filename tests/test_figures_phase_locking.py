@@ -18,11 +18,12 @@ import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 import decel  # noqa: E402
-from decel import locking as lk  # noqa: E402
+from decel.analysis import locking as lk  # noqa: E402
+from decel.paper import contours  # noqa: E402
 from decel.exercises import check  # noqa: E402
 from decel.exercises import phase_locking as ex  # noqa: E402
 from decel.figures import phase_locking as fp  # noqa: E402
-from decel.paper_sets import CONTOUR_PANELS, CONTOUR_T_END  # noqa: E402
+from decel.paper.presets import CONTOUR_PANELS, CONTOUR_T_END  # noqa: E402
 
 K_SMALL = [600.0, 1800.0, 4200.0]  # a coarse k axis for the figure tests [N/m]
 
@@ -36,7 +37,7 @@ def _close_figures():
 @pytest.fixture(scope="module")
 def small_panels():
     sweeps = [decel.sweep(decel.presets[n], over={"k": K_SMALL}, t_end=CONTOUR_T_END,
-                          t_eval=lk.panel_times(), workers=1) for n in CONTOUR_PANELS]
+                          t_eval=contours.panel_times(), workers=1) for n in CONTOUR_PANELS]
     return sweeps, [lk.sweep_locking(s) for s in sweeps]
 
 

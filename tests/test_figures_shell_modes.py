@@ -17,8 +17,8 @@ from decel import shell  # noqa: E402
 from decel.exercises import check, known  # noqa: E402
 from decel.exercises import shell_modes as ex  # noqa: E402
 from decel.figures import shell_modes as fm  # noqa: E402
-from decel.paper_claims import TABLE_EEE, TABLE_EEE_MODES  # noqa: E402
-from decel.paper_sets import PRINTED_SHELL as S  # noqa: E402
+from decel.paper.claims.part1 import TABLE_EEE, TABLE_EEE_MODES  # noqa: E402
+from decel.paper.presets import PRINTED_SHELL as S  # noqa: E402
 
 NS = [1, 2, 3, 4, 5, 6]
 TAU_D = shell.thickness_parameter(h=S["h"], R=2 * S["R"])
@@ -112,7 +112,7 @@ def test_ex2_accepts_the_computed_frequency_and_rejects_the_printed_modulus():
 
 
 def test_ex4_is_the_modulus_that_gives_the_fitted_prefactor():
-    from decel.paper_claims import shell_table_changed
+    from decel.paper.claims.part1 import shell_table_changed
 
     scale = shell_table_changed()[1]
     # invert f_pre = sqrt(E / (rho (1 - nu^2))) / (2 pi R) directly

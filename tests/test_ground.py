@@ -1,4 +1,4 @@
-"""Ground models (decel.ground): the mapping, its physics, and the open calibration."""
+"""Ground models (decel.paper.grounds): the mapping, its physics, and the open calibration."""
 
 from __future__ import annotations
 
@@ -12,11 +12,11 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 import decel
-from decel import ground as gr
-from decel.claim_sets import ground_types as cs
 from decel.constants import G
-from decel.energy import shell_energy
-from decel.model import contact_elastic
+from decel.model.energy import shell_energy
+from decel.model.equations import contact_elastic
+from decel.paper import grounds as gr
+from decel.paper.claims import ground_types as cs
 
 BASE = gr.default_base()
 _FAST = settings(max_examples=8, deadline=None)
@@ -44,9 +44,9 @@ def test_ground_parameters_are_validated(field, value, msg):
 
 
 def test_on_ground_rejects_other_types():
-    with pytest.raises(ValueError, match="must be a decel.ground.Ground"):
+    with pytest.raises(ValueError, match="must be a decel.paper.grounds.Ground"):
         gr.on_ground(BASE, "sand")
-    with pytest.raises(ValueError, match="must be a decel.params.DropParams"):
+    with pytest.raises(ValueError, match="must be a decel.DropParams"):
         gr.on_ground({"K": 1.0}, gr.Ground(name="sand"))
 
 

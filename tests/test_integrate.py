@@ -1,4 +1,4 @@
-"""Tests of decel.integrate: the Dormand-Prince 5(4) segment integrator with guard events.
+"""Tests of decel.solvers.stepper: the Dormand-Prince 5(4) segment integrator with guard events.
 
 Checks against closed forms (harmonic oscillator), the convergence order of the method,
 event location, arming of guards, agreement with scipy's RK45 and the SolverError messages.
@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from scipy.integrate import RK45, solve_ivp
 
-from decel.integrate import SolverError, integrate_segment
+from decel.solvers.stepper import SolverError, integrate_segment
 
 OMEGA = 1.0  # angular frequency of the test oscillator [rad/s]
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import decel
-from decel.ledger import STATUSES, Claim, Ledger
-from decel.paper_claims import TABLE_EEE, shell_table, shell_table_changed
+from decel.paper.claims.part1 import TABLE_EEE, shell_table, shell_table_changed
+from decel.paper.ledger import STATUSES, Claim, Ledger
 
 
 def _claim(**kw):

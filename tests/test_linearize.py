@@ -1,4 +1,5 @@
-"""Tests of decel.linearize and decel.symbolic.linear: physics, SymPy agreement, validation."""
+"""Tests of decel.model.linearize and decel.symbolic.linear: physics, SymPy agreement,
+validation."""
 
 from __future__ import annotations
 
@@ -10,10 +11,10 @@ import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from decel import linearize as lin
 from decel import springs
-from decel.model import VARIANTS, Mode, contact_elastic, rhs
-from decel.params import DropParams
+from decel.model import linearize as lin
+from decel.model.equations import VARIANTS, Mode, contact_elastic, rhs
+from decel.model.params import DropParams
 from decel.symbolic import linear as sym
 
 VARIANT = st.sampled_from(VARIANTS)
@@ -335,7 +336,7 @@ def test_validation_messages():
         lin.jacobian(p, [0.2, 0.0, 0.0, 0.0], variant="paper", mode=Mode(True, 1, 1, 1))
     with pytest.raises(ValueError, match=r"payload = False: .*needs payload=True"):
         lin.linearize(p.replace(payload=False), variant="consistent")
-    with pytest.raises(ValueError, match=r"mode = .*: must be a decel.model.Mode"):
+    with pytest.raises(ValueError, match=r"mode = .*: must be a decel.model.equations.Mode"):
         lin.jacobian(p, [0.1, 0.0, 0.0, 0.0], variant="paper", mode=Mode(True, 3, 1, 1))
     with pytest.raises(ValueError, match=r"state = .*: needs 4 finite entries"):
         lin.jacobian(p, [0.1, math.nan, 0.0, 0.0], variant="paper", mode=Mode(True, 1, 1, 1))

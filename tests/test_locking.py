@@ -1,4 +1,4 @@
-"""Tests of decel.locking: the phase measures on synthetic signals with known answers, on a
+"""Tests of decel.analysis.locking: the phase measures on synthetic signals with known answers, on a
 computed drop against a direct computation from finely sampled output, and the paper
 variant's degenerate case (the payload at z_eq never moves relative to the container)."""
 
@@ -13,8 +13,9 @@ from hypothesis import strategies as st
 from scipy.signal import find_peaks
 
 import decel
-from decel import locking as lk
-from decel.paper_sets import CONTOUR_PANELS, CONTOUR_T_END
+from decel.analysis import locking as lk
+from decel.paper import contours
+from decel.paper.presets import CONTOUR_PANELS, CONTOUR_T_END
 
 P = 0.02  # period of the synthetic sines [s]
 
@@ -131,9 +132,9 @@ def test_first_oscillation_runs_from_the_first_trough_to_the_next_crest():
     (lambda: lk.ridge_time([0, 1, 2], [0, 1, 0], t1=math.inf), r"t1 \[s\] = inf"),
     (lambda: lk.first_contact([0, 1, 2], [2, 3, 4], L0=1.0), "never <= L0"),
     (lambda: lk.first_contact([0, 1, 2], [0, 3, 4], L0=-1.0), r"L0 \[m\] = -1.0: must be > 0"),
-    (lambda: lk.panel_sweep("concrete-2m", variant="paper"), "name = 'concrete-2m': unknown"),
-    (lambda: lk.panel_sweep(CONTOUR_PANELS[0], variant="x"), "variant = 'x': unknown"),
-    (lambda: lk.panel_locking(CONTOUR_PANELS[0], variant="paper", payload_start="z0"),
+    (lambda: contours.panel_sweep("concrete-2m", variant="paper"), "name = 'concrete-2m': unknown"),
+    (lambda: contours.panel_sweep(CONTOUR_PANELS[0], variant="x"), "variant = 'x': unknown"),
+    (lambda: contours.panel_locking(CONTOUR_PANELS[0], variant="paper", payload_start="z0"),
      "payload_start = 'z0': unknown"),
 ])
 def test_bad_input_is_named(call, match):
@@ -159,7 +160,7 @@ FINE = 2e-5  # largest step of the finely sampled reference drop [s]
 @pytest.fixture(scope="module")
 def pair():
     p = decel.presets[CONTOUR_PANELS[0]].replace(k=K_TEST)
-    s = decel.sweep(p, over={"k": [K_TEST]}, t_end=CONTOUR_T_END, t_eval=lk.panel_times(),
+    s = decel.sweep(p, over={"k": [K_TEST]}, t_end=CONTOUR_T_END, t_eval=contours.panel_times(),
                     workers=1)
     fine = decel.simulate(p, t_end=CONTOUR_T_END, max_step=FINE)
     return {k: v[0] for k, v in lk.sweep_locking(s).items()}, fine
@@ -216,7 +217,7 @@ def test_stiffer_springs_bring_the_ridges_closer():
     # shrinks as k grows: the offset must fall with k (consistent variant)
     p = decel.presets[CONTOUR_PANELS[0]]
     ks = [300.0, 1200.0, 4800.0]
-    s = decel.sweep(p, over={"k": ks}, t_end=CONTOUR_T_END, t_eval=lk.panel_times(),
+    s = decel.sweep(p, over={"k": ks}, t_end=CONTOUR_T_END, t_eval=contours.panel_times(),
                     workers=1)
     off = lk.sweep_locking(s)["ridge_offset"]
     assert np.all(off > 0.0) and np.all(np.diff(off) < 0.0)
@@ -224,7 +225,7 @@ def test_stiffer_springs_bring_the_ridges_closer():
 
 # ---------------------------------------------------------------- the chapter's claims
 def test_claims_are_well_formed_and_the_degenerate_one_is_exact():
-    from decel.claim_sets import phase_locking as cs
+    from decel.paper.claims import phase_locking as cs
 
     cl = cs.claims()
     assert len(cl) == 24 and len({c.id for c in cl}) == 24

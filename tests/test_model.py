@@ -1,4 +1,5 @@
-"""Tests of decel.model: forces and right-hand sides of the "paper" and "consistent" variants.
+"""Tests of decel.model.equations: forces and right-hand sides of the "paper" and "consistent"
+variants.
 
 Free fall, Newton's third law, stuck (Coulomb) modes, the contact force against
 decel.contact, and the power balance: along any state the rate of change of the mechanical
@@ -15,8 +16,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from decel import contact, springs
-from decel.model import N_STATE, VARIANTS, Mode, contact_elastic, forces, rhs
-from decel.params import DropParams
+from decel.model.equations import N_STATE, VARIANTS, Mode, contact_elastic, forces, rhs
+from decel.model.params import DropParams
 
 # a parameter set with every force switched on (shell with a phase II, linear K, air drag)
 FULL = DropParams(M=1.3, m=0.7, k=900.0, l0=0.08, l1=0.095, L0=0.12, a=2600.0, b=7.8e6,
@@ -255,7 +256,7 @@ def test_dissipation_rates_nonnegative(sm, variant):
 
 
 def _mech_energy_rate(y, d, p, mode, variant):
-    """d/dt of the mechanical energy of decel.energy along the rhs ``d``."""
+    """d/dt of the mechanical energy of decel.model.energy along the rhs ``d``."""
     Z, Zd, z, zd = y[:4]
     Zdd, zdd = d[1], d[3]
     el = _elastic(Z, p, mode.phase) if mode.contact else 0.0

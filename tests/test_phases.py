@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import decel
-from decel.phases import bounces, crossings, impact_phases, payload_oscillations, wall_hit
+from decel.analysis.phases import bounces, crossings, impact_phases, payload_oscillations, wall_hit
 
 
 @given(f=st.floats(0.5, 20.0), phase=st.floats(0.0, 6.0))

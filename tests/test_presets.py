@@ -3,7 +3,7 @@
 import pytest
 
 import decel
-from decel.params import DropParams
+from decel.model.params import DropParams
 
 
 def test_every_preset_is_a_dropparams_with_note_and_source():

@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from decel.synchrony import synchronism
+from decel.model.synchrony import synchronism
 
 
 @given(f=st.floats(0.5, 5.0), amp=st.floats(0.1, 10.0))

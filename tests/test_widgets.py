@@ -90,7 +90,7 @@ def test_variant_dropdown_changes_the_result(box):
     box.controls["variant"].value = "consistent"
     assert paper.values["variant"] == "paper" and paper.result.variant == "paper"
     assert paper.peak_payload_g != consistent.peak_payload_g
-    # paper variant from z(0) = z_eq: the payload never feels the container (decel.model),
+    # paper variant from z(0) = z_eq: the payload never feels the container (decel.model.equations),
     # so it moves with it: payload and container accelerations are the same
     assert np.array_equal(paper.result.z, np.full_like(paper.result.z, paper.result.z[0]))
     assert paper.peak_payload_g == pytest.approx(paper.peak_container_g, rel=1e-9)
@@ -217,8 +217,8 @@ def test_ground_dropdown_applies_the_calibrated_ground():
     from decel.widgets.drop import NO_GROUND, ground_choices
 
     if len(ground_choices()) == 1:
-        pytest.skip("decel.ground is not in this tree: the explorer has no ground control")
-    from decel.ground import ground, on_ground
+        pytest.skip("decel.paper.grounds is not in this tree: the explorer has no ground control")
+    from decel.paper.grounds import ground, on_ground
 
     box = drop_explorer()
     as_set = box.data.result.params

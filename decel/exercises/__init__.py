@@ -7,53 +7,34 @@ checks a value, so no answer is written in the book's sources, student edition i
 
 from __future__ import annotations
 
-import importlib
 import math
-from collections.abc import Callable
-from dataclasses import dataclass
+
+from decel.exercises import (
+    concrete,
+    contact,
+    coupled_model,
+    energy_balance,
+    exact_solutions,
+    ground_types,
+    interactive,
+    introduction,
+    linearization,
+    phase_locking,
+    shell_modes,
+    suspension,
+)
+from decel.exercises.base import Exercise, Verdict
 
 __all__ = ["Exercise", "Verdict", "check", "known", "CHAPTERS"]
 
-#: chapter modules holding exercises (each defines EXERCISES)
-CHAPTERS = ("shell_modes", "contact", "exact_solutions", "suspension", "linearization",
-            "introduction", "coupled_model", "concrete", "energy_balance", "phase_locking",
-            "ground_types", "interactive")
-
-
-@dataclass(frozen=True)
-class Exercise:
-    """A numeric exercise: how to compute the answer, its unit, the tolerance and a hint."""
-
-    answer: Callable[[], float]
-    unit: str
-    rtol: float
-    hint: str
-
-
-@dataclass(frozen=True)
-class Verdict:
-    """The outcome of :func:`check`; prints as one sentence."""
-
-    exercise: str
-    correct: bool
-    message: str
-
-    def __repr__(self) -> str:
-        return self.message
-
-    def __bool__(self) -> bool:
-        return self.correct
+#: chapter modules holding exercises (each defines EXERCISES), in the book's order
+CHAPTERS = (shell_modes, contact, exact_solutions, suspension, linearization, introduction,
+            coupled_model, concrete, energy_balance, phase_locking, ground_types, interactive)
 
 
 def _registry() -> dict[str, Exercise]:
     out: dict[str, Exercise] = {}
-    for name in CHAPTERS:
-        try:
-            mod = importlib.import_module(f"{__name__}.{name}")
-        except ModuleNotFoundError as exc:
-            if exc.name == f"{__name__}.{name}":
-                continue
-            raise
+    for mod in CHAPTERS:
         for key, ex in mod.EXERCISES.items():
             if key in out:
                 raise ValueError(f"exercise id {key!r} is defined twice")

@@ -26,12 +26,12 @@ from functools import cache
 import numpy as np
 from scipy.optimize import brentq
 
-from .. import _validate as v
-from ..claim_sets.concrete import complete_run
-from ..drop import simulate
-from ..figures.concrete import rattle_space
-from ..paper_sets import PresetMap
-from . import Exercise
+from decel import _validate as v
+from decel.exercises.base import Exercise
+from decel.figures.concrete import rattle_space
+from decel.paper.claims.concrete import complete_run
+from decel.paper.presets import PresetMap
+from decel.solvers.drop import simulate
 
 __all__ = ["EXERCISES", "stiffness_for_peak", "largest_excursion", "wall_safe_stiffness",
            "payload_share"]
@@ -82,7 +82,7 @@ def wall_safe_stiffness() -> float:
 
 def payload_share() -> float:
     """Share [-] of the initial mechanical energy dissipated by ``alpha`` and ``delta`` until
-    the container rests (consistent variant, :func:`decel.claim_sets.concrete.complete_run`)."""
+    the container rests (consistent variant, :func:`decel.paper.claims.concrete.complete_run`)."""
     E = complete_run("consistent").energy
     return float((E["payload_viscous"][-1] + E["payload_coulomb"][-1]) / E["total"][0])
 
@@ -101,7 +101,7 @@ EXERCISES = {
     ),
     "concrete-ex3": Exercise(
         answer=payload_share, unit="-", rtol=0.01,
-        hint="run until rest (decel.claim_sets.concrete.complete_run) and divide the final "
+        hint="run until rest (decel.paper.claims.concrete.complete_run) and divide the final "
              "payload_viscous + payload_coulomb energies by the initial total energy",
     ),
 }

@@ -14,16 +14,16 @@ from __future__ import annotations
 
 import math
 
-from ..contact import (
+from decel.contact import (
     critical_deflection,
     critical_ratio,
     crossover_deflection,
     force,
     force_coefficients,
 )
-from ..exact import period
-from ..paper_sets import PRINTED_SHELL
-from . import Exercise
+from decel.exact import period
+from decel.exercises.base import Exercise
+from decel.paper.presets import PRINTED_SHELL
 
 __all__ = ["EXERCISES", "BALL", "NU_EX1", "M_CONTAINER", "E_PROBE", "F_PRINTED", "T_PRINTED"]
 

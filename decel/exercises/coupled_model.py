@@ -24,13 +24,13 @@ import math
 
 import numpy as np
 
-from .. import _validate as v
-from ..constants import RHO_AIR
-from ..drop import simulate
-from ..figures.concrete import R_PERP
-from ..paper_sets import PresetMap
-from ..phases import crossings
-from . import Exercise
+from decel import _validate as v
+from decel.analysis.phases import crossings
+from decel.constants import RHO_AIR
+from decel.exercises.base import Exercise
+from decel.figures.concrete import R_PERP
+from decel.paper.presets import PresetMap
+from decel.solvers.drop import simulate
 
 __all__ = ["EXERCISES", "R_PERP", "air_drag", "drag_impact_speed", "coupling_work_at_apex",
            "paper_release_delta"]
@@ -80,7 +80,7 @@ def drag_impact_speed(*, C_D: float, H: float) -> float:
 
 def coupling_work_at_apex() -> float:
     """Coupling work ``W`` [J] of the paper variant (fitted concrete set, preset start) at
-    the first maximum of ``Z`` after the impact (:mod:`decel.energy`); dense samples
+    the first maximum of ``Z`` after the impact (:mod:`decel.model.energy`); dense samples
     (``max_step`` 1 ms), since a free flight is otherwise taken in a few long steps."""
     r = simulate(PresetMap()["concrete-2m"], t_end=_APEX_SPAN, variant="paper",
                  max_step=_APEX_STEP)

@@ -21,7 +21,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import Exercise
+from decel.analysis.dissipation import dissipation_rates
+from decel.exercises.base import Exercise
+from decel.paper.presets import PRESETS as presets
+from decel.solvers.drop import simulate
 
 __all__ = ["EXERCISES", "EX_PRESET", "EX_T_END", "EX1_RTOL", "undamped_params", "first_lift"]
 
@@ -32,19 +35,16 @@ EX1_RTOL = 1e-3  # the Coulomb term is 0.2 % of the rate at impact: 1 % would hi
 
 def undamped_params():
     """The preset of the exercises with every damping term off (exercise 3)."""
-    from .. import presets
-
     return presets[EX_PRESET].replace(A=0.0, Delta=0.0, alpha=0.0, delta=0.0)
 
 
 def _run(params, variant: str):
-    from ..drop import simulate
 
     return simulate(params, t_end=EX_T_END, variant=variant)
 
 
 def first_lift(r) -> float:
-    """Time [s] of the first lift-off of a :class:`decel.drop.DropResult`."""
+    """Time [s] of the first lift-off of a :class:`decel.solvers.drop.DropResult`."""
     lifts = [e.t for e in r.events if e.kind == "lift"]
     if not lifts:
         raise ValueError(f"t_end [s] = {float(r.t[-1])!r}: the container has not lifted off")
@@ -52,15 +52,12 @@ def first_lift(r) -> float:
 
 
 def _ex1() -> float:
-    from .. import presets
-    from ..figures.energy_balance import dissipation_rates
 
     r = _run(presets[EX_PRESET], "consistent")
     return float(dissipation_rates(r)["dissipated"][0])
 
 
 def _ex2() -> float:
-    from .. import presets
 
     r = _run(presets[EX_PRESET], "consistent")
     return float(np.interp(first_lift(r), r.t, r.energy["stokes"]))

@@ -1,6 +1,6 @@
 """Answer checkers of the chapter "Exact solutions of the impact oscillators".
 
-The shell is the paper's, as printed (:data:`decel.paper_sets.PRINTED_SHELL`), with the 4 kg
+The shell is the paper's, as printed (:data:`decel.paper.presets.PRINTED_SHELL`), with the 4 kg
 container of Fig. "pingpongmodel". Answers are computed by :mod:`decel.exact` when checked.
 
 - ``exact_solutions-ex2``: time [s] from touch-down (``Z = 0``, speed ``V0 = 0.2 m/s``) to the
@@ -19,9 +19,9 @@ from __future__ import annotations
 
 import math
 
-from .. import contact, exact
-from ..paper_sets import PRINTED_SHELL
-from . import Exercise
+from decel import contact, exact
+from decel.exercises.base import Exercise
+from decel.paper.presets import PRINTED_SHELL
 
 __all__ = ["EXERCISES", "MASS", "SPEED", "AMPLITUDE_FACTOR", "shell"]
 

@@ -1,6 +1,6 @@
 """Answer checkers of the chapter "Ground types" (book/ground_types.ipynb).
 
-Every answer is computed on demand with :mod:`decel.ground` and :func:`decel.simulate` from
+Every answer is computed on demand with :mod:`decel.paper.grounds` and :func:`decel.simulate` from
 the inputs stated in the exercise; no result is written here.
 
 Examples
@@ -14,7 +14,19 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import Exercise
+from decel.constants import G
+from decel.exercises.base import Exercise
+from decel.paper.grounds import (
+    TABLE_SYNCHRONISM,
+    Ground,
+    default_base,
+    drag_coefficient,
+    ground,
+    on_ground,
+    series_scale,
+    synchronism_table,
+)
+from decel.solvers.drop import simulate
 
 __all__ = ["EXERCISES", "EX1_RATIO", "EX1_POWER", "EX2_SCALE", "EX2_V0"]
 
@@ -26,7 +38,6 @@ _EX2_T_END = 0.05  # long enough for the first contact of exercise 2 [s]
 
 
 def _ex1() -> float:
-    from ..ground import series_scale
 
     return series_scale(k_container=1.0, k_ground=EX1_RATIO, p=EX1_POWER)
 
@@ -34,7 +45,6 @@ def _ex1() -> float:
 def ex2_params():
     """The drop of exercise 2: the concrete-2m container, empty, linear contact ``K`` only,
     no damping, at ``EX2_V0``, on a ground of scale ``EX2_SCALE``."""
-    from ..ground import Ground, default_base, on_ground
 
     base = default_base().replace(payload=False, a=0.0, b=0.0, c=0.0, A=0.0, Delta=0.0,
                                   V0=EX2_V0)
@@ -42,20 +52,16 @@ def ex2_params():
 
 
 def _ex2() -> float:
-    from ..constants import G
-    from ..drop import simulate
 
     return simulate(ex2_params(), t_end=_EX2_T_END).peak_container_acceleration / G
 
 
 def _ex3() -> float:
-    from ..ground import default_base, drag_coefficient, ground
 
     return drag_coefficient(ground("water").drag, R=default_base().L0)
 
 
 def _ex4() -> float:
-    from ..ground import TABLE_SYNCHRONISM, synchronism_table
 
     return float(np.sum(np.sign(synchronism_table()) == np.sign(TABLE_SYNCHRONISM)))
 
@@ -70,5 +76,5 @@ EXERCISES = {
     "ground_types-ex3": Exercise(answer=_ex3, unit="-", rtol=0.01, hint=(
         "Equate the fitted drag B with (1/2) rho_w C pi R^2, R = L0 of the base.")),
     "ground_types-ex4": Exercise(answer=_ex4, unit="cells", rtol=0.01, hint=(
-        "Compare np.sign of decel.ground.synchronism_table() with the printed table.")),
+        "Compare np.sign of decel.paper.grounds.synchronism_table() with the printed table.")),
 }

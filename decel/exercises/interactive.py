@@ -11,9 +11,11 @@ True
 
 from __future__ import annotations
 
-from .. import springs
-from ..constants import G
-from . import Exercise
+from decel import springs
+from decel.constants import G
+from decel.exercises.base import Exercise
+from decel.paper.presets import PRESETS as presets
+from decel.solvers import simulate
 
 __all__ = ["EXERCISES", "EX1_SPRINGS", "EX2_K", "EX2_T_END"]
 
@@ -30,8 +32,6 @@ def _ex1_answer() -> float:
 
 def _ex2_answer() -> float:
     """Peak payload acceleration [g] of the energy-balance drop with k = :data:`EX2_K`."""
-    from .. import presets, simulate
-
     r = simulate(presets["energy-balance"].replace(k=EX2_K), t_end=EX2_T_END)
     return r.peak_payload_acceleration / G
 

@@ -15,7 +15,11 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-from . import Exercise
+from decel.exercises.base import Exercise
+from decel.model.params import impact_speed
+from decel.paper.presets import PRESETS as presets
+from decel.solvers import simulate
+from decel.springs import equilibrium_small_limits
 
 __all__ = ["EXERCISES", "SOFT_K", "DROP_HEIGHT", "T_END"]
 
@@ -25,21 +29,17 @@ T_END = 0.3  # simulated time of exercise 3 [s]
 
 
 def _impact_speed() -> float:
-    from ..params import impact_speed
 
     return impact_speed(DROP_HEIGHT)
 
 
 def _energy_to_absorb() -> float:
-    from .. import presets
-    from ..params import impact_speed
 
     p = presets["energy-balance"]
     return 0.5 * (p.M + p.m) * impact_speed(DROP_HEIGHT, p.g) ** 2
 
 
 def _soft_peak_g() -> float:
-    from .. import presets, simulate
 
     p = replace(presets["energy-balance"], k=SOFT_K)
     r = simulate(p, t_end=T_END, variant="consistent")
@@ -47,8 +47,6 @@ def _soft_peak_g() -> float:
 
 
 def _sag_leading_order() -> float:
-    from .. import presets
-    from ..springs import equilibrium_small_limits
 
     p = presets["energy-balance"]
     return equilibrium_small_limits(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)[1]

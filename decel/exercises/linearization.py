@@ -2,12 +2,12 @@
 
 - ``linearization-ex2``: the undamped payload-mode frequency [Hz] of the consistent model
   linearized about rest, for the parameters of Fig. diffgeomfluidB
-  (:func:`decel.linearize.figure_params`);
+  (:func:`decel.model.linearize.figure_params`);
 - ``linearization-ex4``: the damping ratio [-] of that payload mode (consistent model,
   Fig. diffgeomfluidA parameters, ``alpha = 5`` N s/m, ``A = 0``).
 
 Exercises 1 and 3 (derive, interpret) have no numeric answer. Every answer is computed by
-:mod:`decel.linearize` when a value is checked.
+:mod:`decel.model.linearize` when a value is checked.
 
 Examples
 --------
@@ -22,8 +22,8 @@ import math
 
 import numpy as np
 
-from .. import linearize as lin
-from . import Exercise
+from decel.exercises.base import Exercise
+from decel.model import linearize as lin
 
 __all__ = ["EXERCISES", "payload_mode_hz", "payload_damping_ratio"]
 
@@ -34,7 +34,7 @@ def payload_mode_hz(figure_label: str) -> float:
     """Undamped payload-mode frequency [Hz] of the consistent linear model of a figure.
 
     The lower of the two undamped natural frequencies, ``min |Im lambda| / (2 pi)``, of
-    :func:`decel.linearize.eigenvalues` for :func:`decel.linearize.figure_params`.
+    :func:`decel.model.linearize.eigenvalues` for :func:`decel.model.linearize.figure_params`.
 
     Examples
     --------
@@ -49,7 +49,7 @@ def payload_damping_ratio(figure_label: str, *, alpha: float) -> float:
     """Damping ratio ``-Re lambda / |lambda|`` [-] of the payload mode (consistent, ``A = 0``).
 
     ``alpha`` [N s/m] is the payload damping; the other parameters are those of
-    :func:`decel.linearize.figure_params`.
+    :func:`decel.model.linearize.figure_params`.
 
     Examples
     --------

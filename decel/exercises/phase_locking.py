@@ -1,6 +1,6 @@
 """Answer checkers of the chapter "Phase locking" (book/phase_locking.ipynb).
 
-Every answer is computed on demand with :mod:`decel.locking`, :mod:`decel.springs` and
+Every answer is computed on demand with :mod:`decel.analysis.locking`, :mod:`decel.springs` and
 :func:`decel.simulate` from the inputs named here and quoted in the exercise texts.
 
 Examples
@@ -16,7 +16,13 @@ import math
 
 import numpy as np
 
-from . import Exercise
+from decel.analysis.locking import correlation, sweep_locking
+from decel.exercises.base import Exercise
+from decel.paper.contours import panel_times
+from decel.paper.presets import CONTOUR_T_END
+from decel.paper.presets import PRESETS as presets
+from decel.solvers import simulate, sweep
+from decel.springs import linear_stiffness
 
 __all__ = ["EXERCISES", "EX1_SHIFT", "EX_PANEL", "EX3_K"]
 
@@ -30,14 +36,12 @@ _MS = 1e3  # seconds -> milliseconds [ms/s]
 
 
 def _ex1() -> float:
-    from ..locking import correlation
 
     t = np.linspace(0.0, float(_EX1_PERIODS), _EX1_SAMPLES)  # period 1 s
     return correlation(t, np.sin(2 * np.pi * t), np.sin(2 * np.pi * (t - EX1_SHIFT)))
 
 
 def _ex2() -> float:
-    from .. import presets, simulate
 
     p = presets[EX_PANEL].replace(payload_start="unloaded")
     return float(simulate(p, t_end=_EX2_T_END, variant="paper").zddot[0])
@@ -45,18 +49,12 @@ def _ex2() -> float:
 
 def ex3_offset() -> float:
     """Ridge offset ``t_p - t_c`` [ms] of :data:`EX_PANEL` at :data:`EX3_K`, consistent."""
-    from .. import presets, sweep
-    from ..locking import panel_times, sweep_locking
-    from ..paper_sets import CONTOUR_T_END
-
     s = sweep(presets[EX_PANEL], over={"k": [EX3_K]}, t_end=CONTOUR_T_END,
               t_eval=panel_times(), workers=1)
     return float(sweep_locking(s)["ridge_offset"][0]) * _MS
 
 
 def _ex4() -> float:
-    from .. import presets
-    from ..springs import linear_stiffness
 
     p = presets[EX_PANEL]
     ks = linear_stiffness(k=EX3_K, m=p.m, l0=p.l0, l1=p.l1, g=p.g)
@@ -72,7 +70,7 @@ EXERCISES = {
         "right of (M + m) z'' = ... ; mind the sign (upward positive).")),
     "phase_locking-ex3": Exercise(answer=ex3_offset, unit="ms", rtol=0.02, hint=(
         "decel.sweep(presets[...], over={'k': [2000.0]}, t_end=CONTOUR_T_END, "
-        "t_eval=decel.locking.panel_times()) then decel.locking.sweep_locking(...)"
+        "t_eval=decel.paper.contours.panel_times()) then decel.analysis.locking.sweep_locking(...)"
         "['ridge_offset'], in ms.")),
     "phase_locking-ex4": Exercise(answer=_ex4, unit="ms", rtol=0.01, hint=(
         "A quarter period is (pi/2) sqrt(m / k_s) with k_s = -f'(z_eq) "

@@ -18,7 +18,10 @@ False
 
 from __future__ import annotations
 
-from . import Exercise
+from decel.exercises.base import Exercise
+from decel.paper.claims.part1 import shell_table_changed
+from decel.paper.presets import PRINTED_SHELL as S
+from decel.shell import dimensionless_roots, frequency_prefactor, mode_frequencies
 
 __all__ = ["EXERCISES", "DATASHEET_E", "EX1_MODE", "EX1_NU", "EX2_MODE"]
 
@@ -29,14 +32,11 @@ EX2_MODE = 2  # mode index of exercise 2 [-]
 
 
 def _ex1() -> float:
-    from ..shell import dimensionless_roots
 
     return float(dimensionless_roots(EX1_MODE, nu=EX1_NU, thickness=0.0)[1])
 
 
 def _ex2() -> float:
-    from ..paper_sets import PRINTED_SHELL as S
-    from ..shell import mode_frequencies
 
     f = mode_frequencies(EX2_MODE, E=DATASHEET_E, rho=S["rho"], nu=S["nu"], R=S["R"], h=S["h"],
                          theory="classical")
@@ -44,9 +44,6 @@ def _ex2() -> float:
 
 
 def _ex4() -> float:
-    from ..paper_claims import shell_table_changed
-    from ..paper_sets import PRINTED_SHELL as S
-    from ..shell import frequency_prefactor
 
     fitted = shell_table_changed()[1]
     printed = frequency_prefactor(E=S["E"], rho=S["rho"], nu=S["nu"], R=S["R"])

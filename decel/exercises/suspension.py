@@ -12,8 +12,8 @@ False
 
 from __future__ import annotations
 
-from .. import springs
-from . import Exercise
+from decel import springs
+from decel.exercises.base import Exercise
 
 __all__ = ["EXERCISES", "EX2_PARAMS", "EX3_PARAMS"]
 

@@ -5,13 +5,14 @@
   payload's height above ground, one colour per model variant;
 - :func:`plot_timeline`: Fig. "theoryexp3concrete2" rebuilt for one variant: container and
   payload heights with the rattle-space stripe of the container walls, the accelerations,
-  and phases I-IV placed by :func:`decel.phases.impact_phases`;
+  and phases I-IV placed by :func:`decel.analysis.phases.impact_phases`;
 - :func:`plot_dissipation`: cumulative dissipated work by channel and the dissipation power
   of the two groups (impact deformation, regular friction), with the stage boundaries;
 - :func:`plot_complete`: the container height over the complete motion until rest, both
   variants, lift-offs marked.
 
-Functions take :class:`decel.drop.DropResult` objects and return the figure; time axes in ms,
+Functions take :class:`decel.solvers.drop.DropResult` objects and return the figure; time axes in
+ms,
 heights in mm, accelerations in g, energies in J, powers in W.
 """
 
@@ -22,19 +23,19 @@ from collections.abc import Mapping
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import _validate as v
-from ..claim_sets.concrete import (
+from decel import _validate as v
+from decel.analysis.phases import Phase, impact_phases
+from decel.figures.style import VARIANT_COLOURS, figure, label
+from decel.model.params import DropParams
+from decel.paper.claims.concrete import (
     FRICTION_CHANNELS,
     IMPACT_CHANNELS,
     Stages,
     dissipation_groups,
     rest_time,
 )
-from ..drop import DropResult
-from ..paper_sets import PRINTED_SHELL
-from ..params import DropParams
-from ..phases import Phase, impact_phases
-from ..plotting import VARIANT_COLOURS, figure, label
+from decel.paper.presets import PRINTED_SHELL
+from decel.solvers.drop import DropResult
 
 __all__ = ["R_PERP", "rattle_space", "IMPACT_SPAN", "TIMELINE_SPAN", "PHASE_COLOURS",
            "CHANNEL_COLOURS", "cycle_phases",
@@ -68,7 +69,7 @@ def _check_results(results) -> Mapping[str, DropResult]:
 
 
 def cycle_phases(result: DropResult, *, t_max: float | None = None) -> list[Phase]:
-    """Phases of :func:`decel.phases.impact_phases` that lie inside their own impact cycle
+    """Phases of :func:`decel.analysis.phases.impact_phases` that lie inside their own impact cycle
     (before the next touch-down, ``t0 < t1``) and end by ``t_max`` [s] (default: run end)."""
     _check_result("result", result)
     t_end = float(result.t[-1]) if t_max is None else t_max
@@ -232,7 +233,7 @@ def plot_dissipation(result: DropResult, *, stages: Stages, t_max: float | None 
     Examples
     --------
     >>> import decel
-    >>> from decel.claim_sets import concrete as cc
+    >>> from decel.paper.claims import concrete as cc
     >>> r = decel.simulate(decel.presets["concrete-2m"], t_end=0.3)
     >>> fig = plot_dissipation(r, stages=cc.stages(r))
     >>> len(fig.axes)
@@ -274,7 +275,7 @@ def plot_dissipation(result: DropResult, *, stages: Stages, t_max: float | None 
 def plot_complete(results: Mapping[str, DropResult]) -> Figure:
     """Container height ``Z`` [mm] against time [s] over the complete runs (one per variant),
     with a marker at each lift-off; the time axis ends shortly after the last rest time
-    (:func:`decel.claim_sets.concrete.rest_time`), or at the end of the runs.
+    (:func:`decel.paper.claims.concrete.rest_time`), or at the end of the runs.
 
     Examples
     --------

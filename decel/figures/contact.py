@@ -13,9 +13,9 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from .. import _validate as v
-from .. import contact, exact
-from ..plotting import figure, label
+from decel import _validate as v
+from decel import contact, exact
+from decel.figures.style import figure, label
 
 __all__ = [
     "plot_critical_ratio",

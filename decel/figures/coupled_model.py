@@ -8,7 +8,7 @@
 - :func:`plot_steps`: the step sizes the event-driven integrator took, with the events
   marked and the contact shaded.
 
-Every function takes :class:`decel.drop.DropResult` objects and returns the figure; time
+Every function takes :class:`decel.solvers.drop.DropResult` objects and returns the figure; time
 axes are in ms, heights in mm, energies in J, accelerations in units of ``g``.
 """
 
@@ -19,10 +19,12 @@ from collections.abc import Mapping
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..drop import DropResult
-from ..plotting import VARIANT_COLOURS, figure, label, mark_events, shade_contact
+from decel.figures.style import VARIANT_COLOURS, figure, label, mark_events, shade_contact
+from decel.model.events import EVENT_TABLE
+from decel.solvers.drop import DropResult
 
-__all__ = ["ENERGY_STYLES", "touch_time", "plot_justsphere", "plot_budget", "plot_steps"]
+__all__ = ["event_table", "ENERGY_STYLES", "touch_time", "plot_justsphere", "plot_budget",
+           "plot_steps"]
 
 _MS = 1e3  # s -> ms
 _MM = 1e3  # m -> mm
@@ -183,3 +185,11 @@ def plot_steps(result: DropResult) -> Figure:
     ax.grid(alpha=0.3, which="both")
     ax.set_title(f"{result.nsteps} steps, {len(result.events)} events ({result.variant})")
     return fig
+
+
+def event_table() -> str:
+    """The event table of :mod:`decel.model.events` as a Markdown table (for a page)."""
+    rows = ["| event | guard (positive while the segment is valid) | switch |",
+            "| --- | --- | --- |"]
+    rows += [f"| `{r.kind}` | `{r.guard}` | {r.switch} |" for r in EVENT_TABLE]
+    return "\n".join(rows)

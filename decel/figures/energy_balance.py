@@ -1,7 +1,8 @@
 """Figures of the chapter "Energy balance" (book/energy_balance.ipynb).
 
-- :func:`dissipation_rates`: the power [W] of every dissipation channel and of the paper
-  variant's coupling, evaluated from a :class:`decel.drop.DropResult`'s state arrays (the
+- :func:`decel.analysis.dissipation.dissipation_rates`: the power [W] of every dissipation channel
+and of the paper
+  variant's coupling, evaluated from a :class:`decel.solvers.drop.DropResult`'s state arrays (the
   integrands of the budget's quadrature states, so no noisy finite differences);
 - :func:`residual_runs` / :func:`plot_residuals`: the budget's residual against time at
   several solver tolerances;
@@ -10,7 +11,7 @@
 - :func:`plot_balance_detail`: rebuilds Fig. "diffgeomfluid12" (every energy term and the
   dissipated total during bouncing; ``total + dissipated - coupling = E0`` as a flat line).
 
-No model code: the numbers come from :func:`decel.simulate` and :mod:`decel.energy`.
+No model code: the numbers come from :func:`decel.simulate` and :mod:`decel.model.energy`.
 """
 
 from __future__ import annotations
@@ -19,17 +20,18 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from .. import _validate as v
-from ..constants import G
-from ..drop import DropResult, simulate
-from ..energy import DISSIPATION_KEYS
-from ..params import DropParams
-from ..plotting import VARIANT_COLOURS, figure, label, shade_contact
+from decel import _validate as v
+from decel.analysis.dissipation import dissipation_rates
+from decel.constants import G
+from decel.figures.style import VARIANT_COLOURS, figure, label, shade_contact
+from decel.model.energy import DISSIPATION_KEYS
+from decel.model.params import DropParams
+from decel.solvers.drop import DropResult, simulate
 
-__all__ = ["dissipation_rates", "residual_runs", "plot_residuals", "plot_energy_evolution",
+__all__ = ["residual_runs", "plot_residuals", "plot_energy_evolution",
            "plot_balance_detail", "CHANNEL_LABELS", "CHANNEL_COLOURS", "TERM_KEYS"]
 
-#: printable name of each dissipation channel (keys of decel.energy.DISSIPATION_KEYS)
+#: printable name of each dissipation channel (keys of decel.model.energy.DISSIPATION_KEYS)
 CHANNEL_LABELS = {
     "stokes": "Stokes A Z'^2",
     "rayleigh": "Rayleigh B |Z'|^3",
@@ -42,7 +44,7 @@ CHANNEL_COLOURS = {
     "stokes": "#6a3d9a", "rayleigh": "#b15928", "coulomb_ground": "#e31a1c",
     "air": "#a6cee3", "payload_viscous": "#33a02c", "payload_coulomb": "#b2df8a",
 }
-#: the stored energy terms of decel.energy.budget, in plotting order
+#: the stored energy terms of decel.model.energy.budget, in plotting order
 TERM_KEYS = ("kinetic", "gravity", "springs", "shell")
 _TERM_COLOURS = {"kinetic": "#1f78b4", "gravity": "#7f7f7f", "springs": "#33a02c",
                  "shell": "#ff7f00"}
@@ -55,52 +57,6 @@ def _result(result) -> DropResult:
     if not isinstance(result, DropResult):
         raise ValueError(f"result = {type(result).__name__} object: must be a DropResult")
     return result
-
-
-def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
-    """Power [W] of each dissipation channel along ``result``'s time axis, their sum
-    ``"dissipated"`` (= dD/dt) and ``"coupling"`` (= dW/dt, the paper variant's one-way
-    reaction ``-f(z) Z'``; zero in the consistent variant).
-
-    Each rate is the channel's force times the velocity it opposes, evaluated on the state
-    arrays: ``A Z'^2``, ``B |Z'|^3``, ``Delta |Z'|`` (only in contact, ``phase > 0``),
-    ``Ba |Z'|^3``, ``alpha z'^2``, ``delta |z'|``. A stuck degree of freedom has zero
-    velocity, so its Coulomb power is zero. These are exactly the integrands of the
-    quadrature states ``y[4:11]`` (:mod:`decel.model`).
-
-    Examples
-    --------
-    >>> import decel
-    >>> r = decel.simulate(decel.presets["energy-balance"], t_end=0.01)
-    >>> w = dissipation_rates(r)
-    >>> p = r.params
-    >>> bool(abs(w["stokes"][0] - p.A * p.V0**2) < 1e-9 * p.A * p.V0**2)
-    True
-    """
-    r = _result(result)
-    p: DropParams = r.params
-    contact = (r.phase > 0).astype(float)
-    aZ = np.abs(r.Zdot)
-    out = {
-        "stokes": contact * p.A * r.Zdot**2,
-        "rayleigh": contact * p.B * aZ**3,
-        "coulomb_ground": contact * p.Delta * aZ,
-        "air": p.Ba * aZ**3,
-    }
-    if p.payload:
-        out["payload_viscous"] = p.alpha * r.zdot**2
-        out["payload_coulomb"] = p.delta * np.abs(r.zdot)
-    else:
-        out["payload_viscous"] = np.zeros_like(r.t)
-        out["payload_coulomb"] = np.zeros_like(r.t)
-    out["dissipated"] = np.sum([out[k] for k in DISSIPATION_KEYS], axis=0)
-    if r.variant == "paper" and p.payload:
-        from ..springs import force
-
-        out["coupling"] = -force(r.z, k=p.k, l0=p.l0, l1=p.l1) * r.Zdot
-    else:
-        out["coupling"] = np.zeros_like(r.t)
-    return out
 
 
 def residual_runs(params: DropParams, *, rtols: Sequence[float], t_end: float,
@@ -161,7 +117,8 @@ def plot_energy_evolution(result: DropResult, *, t_detail: float, t_long: float)
     ``Z + z`` [mm]; container and payload accelerations [g]; the stored energies (kinetic,
     gravity, springs, shell) and their sum (thick) [J]. Row 4 stands for the paper's inset,
     on the longer time scale ``0 <= t <= t_long`` [s]: the mechanical energy [J] (thin)
-    and, thick, the dissipation rate dD/dt [W] of :func:`dissipation_rates` (symlog axis,
+    and, thick, the dissipation rate dD/dt [W] of
+    :func:`decel.analysis.dissipation.dissipation_rates` (symlog axis,
     linear below 1 W, so the payload's tens of watts show beside the kW of the impact).
 
     Examples
@@ -221,7 +178,7 @@ def plot_energy_evolution(result: DropResult, *, t_detail: float, t_long: float)
 
 def plot_balance_detail(results: Mapping[str, DropResult], *, t_max: float):
     """Rebuild Fig. "diffgeomfluid12": one column per variant (``results`` maps a label to a
-    :class:`~decel.drop.DropResult`), on ``0 <= t <= t_max`` [s].
+    :class:`~decel.solvers.drop.DropResult`), on ``0 <= t <= t_max`` [s].
 
     Top: every stored energy term, the mechanical total, the dissipated total, the coupling
     work ``W`` and, thick, ``total + dissipated - W`` beside the dashed level ``E0`` [J];

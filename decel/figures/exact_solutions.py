@@ -22,9 +22,9 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import FixedLocator, FuncFormatter, NullFormatter
 
-from .. import _validate as v
-from .. import contact, exact
-from ..plotting import VARIANT_COLOURS, figure, label
+from decel import _validate as v
+from decel import contact, exact
+from decel.figures.style import VARIANT_COLOURS, figure, label
 
 __all__ = ["time_comparison", "exact_samples", "oscillations", "smoothness",
            "period_vs_amplitude"]

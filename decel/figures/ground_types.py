@@ -3,10 +3,10 @@
 - :func:`calibration_figure`: the calibration to Table "tab:title2" as a fit: printed peak
   payload accelerations [g] against V0 beside the calibrated model, and the log residuals;
 - :func:`energy_profiles_figure`: rebuilds Fig. "didmjfdjruifjhd" (energy dissipation
-  profiles versus time per ground) from one :class:`decel.drop.DropResult` per ground;
+  profiles versus time per ground) from one :class:`decel.solvers.drop.DropResult` per ground;
 - :func:`synchronism_figure`: Table "tab:title1" printed against computed, per ground.
 
-No model code: the numbers come from :mod:`decel.ground` and :func:`decel.simulate`.
+No model code: the numbers come from :mod:`decel.paper.grounds` and :func:`decel.simulate`.
 """
 
 from __future__ import annotations
@@ -15,12 +15,12 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from ..plotting import figure, label
+from decel.figures.style import figure, label
 
 __all__ = ["GROUND_COLOURS", "calibration_figure", "energy_profiles_figure",
            "synchronism_figure"]
 
-#: one colour per ground, in the order of decel.ground.GROUNDS
+#: one colour per ground, in the order of decel.paper.grounds.GROUNDS
 GROUND_COLOURS = {"concrete": "#555555", "grass": "#2e7d32", "sand": "#c49a2c",
                   "water": "#1565c0"}
 _MS = 1e3  # seconds -> milliseconds [ms/s]
@@ -70,7 +70,7 @@ def calibration_figure(*, V0: Sequence[float], names: Sequence[str], printed, co
 
 def energy_profiles_figure(results: Mapping[str, object], *, t_max: float | None = None):
     """Dissipated energy (top) and mechanical energy (bottom) [J] against time [ms], one
-    curve per ground; ``results`` maps ground name -> :class:`decel.drop.DropResult`.
+    curve per ground; ``results`` maps ground name -> :class:`decel.solvers.drop.DropResult`.
 
     Examples
     --------

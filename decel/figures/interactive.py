@@ -19,13 +19,15 @@ import re
 from collections.abc import Sequence
 
 import numpy as np
+from matplotlib.animation import FuncAnimation
+from matplotlib.figure import Figure
 
-from .. import _validate as v
-from .. import springs
-from ..constants import G
-from ..params import DropParams
-from ..plotting import VARIANT_COLOURS
-from ..sweep import SweepResult, sweep
+from decel import _validate as v
+from decel import springs
+from decel.constants import G
+from decel.figures.style import VARIANT_COLOURS
+from decel.model.params import DropParams
+from decel.solvers.sweeps import SweepResult, sweep
 
 __all__ = ["offline_jshtml", "payload_sweep_animation", "spring_force_animation"]
 
@@ -46,7 +48,6 @@ _ICONS = {
 
 def offline_jshtml(anim) -> str:
     """``anim.to_jshtml()`` without the CDN stylesheet; button icons as Unicode text.
-
     Raises ValueError if anything else in the player still names a remote address.
     """
     html = _CDN_LINK.sub("", anim.to_jshtml())
@@ -59,7 +60,6 @@ def offline_jshtml(anim) -> str:
 
 
 def _figure():
-    from matplotlib.figure import Figure
 
     fig = Figure(figsize=_SIZE, dpi=_DPI, layout="constrained")
     return fig, fig.subplots()
@@ -80,8 +80,6 @@ def payload_sweep_animation(
     >>> s.series["payload_acceleration"].shape, offline_jshtml(anim).count("data:image/png")
     ((2, 301), 2)
     """
-    from matplotlib.animation import FuncAnimation
-
     ks = np.asarray(k_values, dtype=float)
     if ks.ndim != 1 or ks.size < 2:
         raise ValueError(f"k_values [N/m] = {k_values!r}: need at least two values")
@@ -124,8 +122,6 @@ def spring_force_animation(*, k: float, l0: float, ratios: Sequence[float]):
     >>> "<script" in offline_jshtml(anim)
     True
     """
-    from matplotlib.animation import FuncAnimation
-
     r = np.asarray(ratios, dtype=float)
     if r.ndim != 1 or r.size < 2 or np.any(~np.isfinite(r)) or r.min() < 1.0:
         raise ValueError(f"ratios [-] = {ratios!r}: need at least two values l1/l0 >= 1")

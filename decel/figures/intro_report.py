@@ -4,7 +4,7 @@
 - :func:`status_bars`: the number of claims per status, as a bar chart;
 - :func:`claims_by_chapter`: every claim of the ledger grouped by the chapter that discusses
   it, with the page of that chapter (presentation only; the statuses come from
-  :mod:`decel.ledger`).
+  :mod:`decel.paper.ledger`).
 
 Re-exported by :mod:`decel.figures.introduction`.
 """
@@ -15,9 +15,10 @@ import html
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from .. import _validate as v
-from ..plotting import STATUS_COLOURS, VARIANT_COLOURS, figure, label, shade_contact
-from ..report import STATUS_MARK, format_value
+from decel import _validate as v
+from decel.figures.style import STATUS_COLOURS, VARIANT_COLOURS, figure, label, shade_contact
+from decel.paper.claims import LEDGER as claims
+from decel.paper.report import STATUS_MARK, format_value
 
 __all__ = ["first_drop", "status_bars", "claims_by_chapter", "ClaimsByChapter", "CHAPTER_PAGES"]
 
@@ -36,7 +37,6 @@ _MM = 1e3  # m -> mm
 
 def first_drop(results: Mapping[str, object]):
     """``Z(t)`` (top) and ``z(t)`` (bottom) of the drops in ``results`` (variant -> result).
-
     ``results`` maps a variant name to its :class:`decel.DropResult`; time in ms, heights in
     mm. The contact spans of the first result are shaded, ``L0`` is a dashed line.
     """
@@ -91,7 +91,6 @@ def _agreement(claim) -> str:
 @dataclass(frozen=True)
 class ClaimsByChapter:
     """Claims grouped by chapter key, in ledger order (HTML and plain-text forms)."""
-
     groups: tuple[tuple[str, tuple], ...]  # (chapter key, rows)
 
     def counts(self) -> dict[str, dict[str, int]]:
@@ -107,7 +106,6 @@ class ClaimsByChapter:
         return "\n".join(lines)
 
     def _repr_html_(self) -> str:
-        from .. import claims
 
         head = ("<tr><th>claim, quantity, where printed</th><th>printed</th>"
                 "<th>recomputed</th><th>under the change</th>"
@@ -138,7 +136,6 @@ class ClaimsByChapter:
 
 def claims_by_chapter(results: Sequence | None = None) -> ClaimsByChapter:
     """Group evaluated claims (default: ``decel.claims.evaluate()``) by chapter key.
-
     Chapters appear in the order of their first claim; keys missing from
     :data:`CHAPTER_PAGES` are kept under their key.
 
@@ -149,7 +146,6 @@ def claims_by_chapter(results: Sequence | None = None) -> ClaimsByChapter:
     ['shell-modes', 'contact']
     """
     if results is None:
-        from .. import claims
 
         results = claims.evaluate()
     order: dict[str, list] = {}

@@ -17,8 +17,8 @@ import numpy as np
 from matplotlib.patches import Circle, PathPatch, Rectangle
 from matplotlib.path import Path
 
-from .. import _validate as v
-from ..plotting import figure
+from decel import _validate as v
+from decel.figures.style import figure
 
 __all__ = ["schematic", "zigzag"]
 

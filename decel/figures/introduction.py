@@ -3,33 +3,29 @@
 The schematic of the decelerator (:func:`schematic`, :func:`zigzag`) is in
 :mod:`decel.figures.intro_schematic`; the first drop in each variant, the status bars and
 the claims grouped by chapter (:func:`first_drop`, :func:`status_bars`,
-:func:`claims_by_chapter`) in :mod:`decel.figures.intro_report`. This module re-exports
-both.
+:func:`claims_by_chapter`) in :mod:`decel.figures.intro_report`. This face exports both.
 """
 
 from __future__ import annotations
 
-from . import intro_report as _report
-from . import intro_schematic as _schematic
-from .intro_report import (  # noqa: F401 (private names re-exported as before)
-    _MM,
-    _MS,
+from decel.figures.intro_report import (
     CHAPTER_PAGES,
     ClaimsByChapter,
-    _agreement,
-    _with_unit,
     claims_by_chapter,
     first_drop,
     status_bars,
 )
-from .intro_schematic import (  # noqa: F401 (private names re-exported as before)
-    _COILS,
-    _N_ARC,
-    _dim,
-    _shell_path,
-    _top_view,
+from decel.figures.intro_schematic import (
     schematic,
     zigzag,
 )
 
-__all__ = _schematic.__all__ + _report.__all__
+__all__ = [
+    "schematic",
+    "zigzag",
+    "first_drop",
+    "status_bars",
+    "claims_by_chapter",
+    "ClaimsByChapter",
+    "CHAPTER_PAGES",
+]

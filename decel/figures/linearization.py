@@ -8,11 +8,11 @@
 - :func:`plot_contact_stiffness`: the secant and tangent stiffness of the Hertz contact
   against the deflection, with the rest state and the peak of an impact marked.
 
-The four models are the two variants of :mod:`decel.model` linearized about rest
-(:func:`decel.linearize.eigenvalue_sweep`) and the roots of the printed characteristic
+The four models are the two variants of :mod:`decel.model.equations` linearized about rest
+(:func:`decel.model.linearize.eigenvalue_sweep`) and the roots of the printed characteristic
 polynomial, as printed and with the corrected stiffness term
-(:func:`decel.linearize.printed_eigenvalue_sweep`). The printed polynomial is evaluated
-under the reading of :func:`decel.linearize.printed_arguments`: ``k = ks``, ``eps = kc``
+(:func:`decel.model.linearize.printed_eigenvalue_sweep`). The printed polynomial is evaluated
+under the reading of :func:`decel.model.linearize.printed_arguments`: ``k = ks``, ``eps = kc``
 and the dampers as rates, ``A -> A/M`` [1/s], ``alpha -> alpha (1/m + 1/M)`` [1/s].
 """
 
@@ -22,11 +22,11 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .. import _validate as v
-from .. import linearize as lin
-from ..model import contact_elastic
-from ..params import DropParams
-from ..plotting import VARIANT_COLOURS, figure, label
+from decel import _validate as v
+from decel.figures.style import VARIANT_COLOURS, figure, label
+from decel.model import linearize as lin
+from decel.model.equations import contact_elastic
+from decel.model.params import DropParams
 
 __all__ = ["MODELS", "MODEL_STYLES", "ALPHA_MARKERS", "eigenvalue_paths", "plot_eigenvalues",
            "plot_contact_stiffness"]
@@ -59,7 +59,7 @@ def eigenvalue_paths(figure_label: str, *, n_A: int = 41) -> dict[str, np.ndarra
 
     Parameters
     ----------
-    figure_label : ``"A"``, ``"B"`` or ``"C"`` (:func:`decel.linearize.figure_params`).
+    figure_label : ``"A"``, ``"B"`` or ``"C"`` (:func:`decel.model.linearize.figure_params`).
     n_A : number of Stokes dampings ``A`` [N s/m] from 0 to ``FIGURE_A_MAX``, >= 2.
 
     Returns
@@ -145,9 +145,9 @@ def plot_contact_stiffness(params: DropParams, *, e_peak: float) -> Figure:
 
     Log-log against the deflection ``e`` [m] (drawn in mm), from a tenth of the rest
     deflection ``e_eq`` to twice ``e_peak`` [m] (e.g. the largest deflection of a simulated
-    drop). The rest state (``e_eq``, ``kc``) of :func:`decel.linearize.linear_stiffnesses`
+    drop). The rest state (``e_eq``, ``kc``) of :func:`decel.model.linearize.linear_stiffnesses`
     and the secant stiffness at ``e_peak`` are marked. The tangent is a centred finite
-    difference of :func:`decel.model.contact_elastic` (a plotted curve only).
+    difference of :func:`decel.model.equations.contact_elastic` (a plotted curve only).
 
     Examples
     --------

@@ -3,14 +3,14 @@
 - :func:`contour_figure`: rebuilds Fig. "diffgeomfluid342534": four (t, k) contour panels of
   the container acceleration ``Z''`` (dashed) and the payload's absolute acceleration
   ``Z'' + z''`` (solid), arranged clockwise from top left, with the ridges ``t_c(k)``,
-  ``t_p(k)`` of :mod:`decel.locking` drawn over them;
+  ``t_p(k)`` of :mod:`decel.analysis.locking` drawn over them;
 - :func:`definition_figure`: one drop, with the first contact, the payload's first
-  oscillation and the two ridges marked: what the measures of :mod:`decel.locking` read;
+  oscillation and the two ridges marked: what the measures of :mod:`decel.analysis.locking` read;
 - :func:`measures_figure`: the ridge offset, the two correlations and the peak ratio
   against k, one curve per panel and variant.
 
-No model code: the data come from :func:`decel.locking.panel_sweep`,
-:func:`decel.locking.sweep_locking` and :func:`decel.simulate`.
+No model code: the data come from :func:`decel.paper.contours.panel_sweep`,
+:func:`decel.analysis.locking.sweep_locking` and :func:`decel.simulate`.
 """
 
 from __future__ import annotations
@@ -20,15 +20,15 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.lines import Line2D
 
-from ..constants import G
-from ..plotting import figure, label, shade_contact
+from decel.constants import G
+from decel.figures.style import figure, label, shade_contact
 
 __all__ = ["contour_figure", "definition_figure", "measures_figure", "CONTAINER_COLOUR",
            "PAYLOAD_COLOUR", "PANEL_COLOURS", "CLOCKWISE", "LEVEL_FRACTIONS"]
 
 CONTAINER_COLOUR = "#0b5394"  # container Z'' [colour]
 PAYLOAD_COLOUR = "#cc4125"  # payload Z'' + z'' [colour]
-#: one colour per contour panel, in the order of decel.paper_sets.CONTOUR_PANELS
+#: one colour per contour panel, in the order of decel.paper.presets.CONTOUR_PANELS
 PANEL_COLOURS = ("#1b9e77", "#d95f02", "#7570b3", "#e7298a")
 #: grid positions (row, column) of the four panels, clockwise from top left
 CLOCKWISE = ((0, 0), (0, 1), (1, 1), (1, 0))
@@ -55,9 +55,9 @@ def contour_figure(sweeps: Sequence, *, titles: Sequence[str], measures: Sequenc
     Parameters
     ----------
     sweeps : four :class:`~decel.sweep.SweepResult` over ``k`` with series (``t_eval``), in
-        the order of :data:`decel.paper_sets.CONTOUR_PANELS` (drawn clockwise from top left).
+        the order of :data:`decel.paper.presets.CONTOUR_PANELS` (drawn clockwise from top left).
     titles : one title per panel.
-    measures : optional :func:`decel.locking.sweep_locking` outputs, one per panel: their
+    measures : optional :func:`decel.analysis.locking.sweep_locking` outputs, one per panel: their
         ridges ``t_c(k)`` (blue) and ``t_p(k)`` (red) are drawn as thick lines.
     suptitle : a title over the four panels.
 
@@ -67,10 +67,11 @@ def contour_figure(sweeps: Sequence, *, titles: Sequence[str], measures: Sequenc
     Examples
     --------
     >>> import numpy as np
-    >>> from decel import locking, presets, sweep
-    >>> from decel.paper_sets import CONTOUR_PANELS
+    >>> from decel import presets, sweep
+    >>> from decel.paper.contours import panel_times
+    >>> from decel.paper.presets import CONTOUR_PANELS
     >>> s = [sweep(presets[n], over={"k": [800.0, 1600.0, 3200.0]}, t_end=0.15,
-    ...            t_eval=locking.panel_times(), workers=1) for n in CONTOUR_PANELS]
+    ...            t_eval=panel_times(), workers=1) for n in CONTOUR_PANELS]
     >>> fig = contour_figure(s, titles=list("abcd"))
     >>> [ax.get_title() for ax in fig.axes]
     ['a', 'b', 'd', 'c']
@@ -112,14 +113,15 @@ def contour_figure(sweeps: Sequence, *, titles: Sequence[str], measures: Sequenc
 def definition_figure(result, locking):
     """One drop: accelerations [g] (top) and displacements [mm] (bottom) against t [ms].
 
-    ``result`` is a :class:`~decel.drop.DropResult`, ``locking`` its
-    :class:`~decel.locking.Locking`. Grey: the container's contacts; the hatched span is the
+    ``result`` is a :class:`~decel.solvers.drop.DropResult`, ``locking`` its
+    :class:`~decel.analysis.locking.Locking`. Grey: the container's contacts; the hatched span is
+    the
     payload's first oscillation ``[0, T]``; vertical lines mark the ridges ``t_c``, ``t_p``.
 
     Examples
     --------
     >>> import decel
-    >>> from decel.locking import drop_locking
+    >>> from decel.analysis.locking import drop_locking
     >>> r = decel.simulate(decel.presets["contour-eps3500-H1"], t_end=0.15)
     >>> len(definition_figure(r, drop_locking(r)).axes)
     2
@@ -156,7 +158,7 @@ def measures_figure(k, curves: Sequence[tuple[str, str, Mapping[str, np.ndarray]
     position correlations [-], peak ratio [-]).
 
     ``curves`` holds ``(panel label, variant, values)`` with ``values`` a mapping of the
-    :func:`decel.locking.sweep_locking` keys plus ``"peak_ratio"``; the colour follows the
+    :func:`decel.analysis.locking.sweep_locking` keys plus ``"peak_ratio"``; the colour follows the
     panel label (in order of first appearance), solid for the consistent variant, dashed
     for the paper variant.
 

@@ -19,10 +19,10 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from .. import _validate as v
-from .. import shell
-from ..constants import SHEAR_FACTOR
-from ..plotting import figure, label
+from decel import _validate as v
+from decel import shell
+from decel.constants import SHEAR_FACTOR
+from decel.figures.style import figure, label
 
 __all__ = ["BRANCH_NAMES", "BRANCH_COLOURS", "THEORY_STYLES", "branches_vs_mode",
            "omega_vs_thickness"]

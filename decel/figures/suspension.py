@@ -19,10 +19,10 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from .. import _validate as v
-from .. import springs
-from ..constants import G
-from ..plotting import VARIANT_COLOURS, figure, label
+from decel import _validate as v
+from decel import springs
+from decel.constants import G
+from decel.figures.style import VARIANT_COLOURS, figure, label
 
 __all__ = ["force_series_figure", "equilibrium_load_figure", "frequency_amplitude_figure"]
 

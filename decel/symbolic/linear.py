@@ -12,9 +12,9 @@ The Coulomb terms ``-Delta sign(Zd)``, ``-delta sign(zd)`` have no linearization
 not differentiable at rest) and are dropped; the paper's eigenvalue figures set
 ``Delta = delta = 0``. The Rayleigh and air-drag terms ``-B Zd |Zd|``, ``-Ba Zd |Zd|`` are
 quadratic with zero slope at rest and are left out (the numeric Jacobian of
-:mod:`decel.linearize` keeps them away from rest).
+:mod:`decel.model.linearize` keeps them away from rest).
 
-Variants (as in :mod:`decel.model`)::
+Variants (as in :mod:`decel.model.equations`)::
 
     "paper":       M Z'' = -M g + C - f,         (M + m) z'' = -m g + f - alpha z'
     "consistent":  M Z'' = -M g + C - A Z' - P,  m (Z'' + z'') = -m g + P,  P = f - alpha z'
@@ -48,7 +48,7 @@ from typing import NamedTuple
 
 import sympy as sp
 
-from ..model import VARIANTS
+from decel.constants import VARIANTS
 
 __all__ = [
     "Symbols",

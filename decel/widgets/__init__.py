@@ -13,6 +13,6 @@ The pure parts (no ipywidgets) drive the widgets and the tests: :mod:`decel.widg
 Serve the explorer notebook with ``voila book/explorer.ipynb``.
 """
 
-from .explorers import drop_explorer, shell_modes_explorer, spring_force_explorer
+from decel.widgets.explorers import drop_explorer, shell_modes_explorer, spring_force_explorer
 
 __all__ = ["drop_explorer", "shell_modes_explorer", "spring_force_explorer"]

@@ -24,9 +24,10 @@ from html import escape
 
 import numpy as np
 
-from ..constants import G
-from ..drop import DropResult, SolverError, simulate
-from ..params import DropParams, impact_speed
+from decel.constants import G
+from decel.model.params import DropParams, impact_speed
+from decel.paper.grounds import GROUNDS, ground, on_ground
+from decel.solvers.drop import DropResult, SolverError, simulate
 
 __all__ = ["Control", "DROP_CONTROLS", "VARIANT_CHOICES", "START_CHOICES", "NO_GROUND",
            "default_values", "ground_choices", "compute_drop", "DropData", "readout_html"]
@@ -40,7 +41,6 @@ _MM = 1e3  # m -> mm
 @dataclass(frozen=True)
 class Control:
     """One slider: name (a DropParams field or an explorer setting), label, unit, bounds, step."""
-
     name: str
     label: str
     unit: str
@@ -85,22 +85,17 @@ def default_values() -> dict[str, object]:
 
 
 def ground_choices() -> tuple[str, ...]:
-    """``NO_GROUND`` and the grounds of :mod:`decel.ground` (only ``NO_GROUND`` without it)."""
-    try:
-        from ..ground import GROUNDS
-    except ModuleNotFoundError:
-        return (NO_GROUND,)
+    """``NO_GROUND`` and the grounds of :mod:`decel.paper.grounds` (only ``NO_GROUND`` without
+    it)."""
     return (NO_GROUND, *GROUNDS)
 
 
 @dataclass(frozen=True)
 class DropData:
     """One explorer update: the simulated drop (None if it failed) and its readout numbers.
-
     ``peak_payload_g`` [g], ``impact_duration`` [s] (None: still in contact at ``t_end``),
     ``rattle_limit`` [m], ``max_abs_z`` [m], ``hits_wall`` (bool), ``error`` (message or None).
     """
-
     values: Mapping[str, object]
     result: DropResult | None
     peak_payload_g: float
@@ -125,7 +120,8 @@ def compute_drop(values: Mapping[str, object], base: DropParams | None = None) -
     """Simulate the drop set by ``values`` (names of :data:`DROP_CONTROLS`, ``variant``,
     ``payload_start``, ``ground``) on top of ``base`` (default ``DropParams()``, the
     energy-balance set). A ground other than :data:`NO_GROUND` applies the calibrated ground
-    of :mod:`decel.ground` (``on_ground(params, ground(name))``: contact law a, b, c, K scaled,
+    of :mod:`decel.paper.grounds` (``on_ground(params, ground(name))``: contact law a, b, c, K
+    scaled,
     damping and drag added) to the parameters on the sliders; that calibration was fitted on
     the concrete-2m drop, so on other sets it is an extrapolation.
 
@@ -144,7 +140,6 @@ def compute_drop(values: Mapping[str, object], base: DropParams | None = None) -
     p = base.replace(V0=impact_speed(float(vals["H"])), payload_start=vals["payload_start"],
                      **fields)
     if vals["ground"] != NO_GROUND:
-        from ..ground import ground, on_ground
 
         p = on_ground(p, ground(str(vals["ground"])))
     t_end = float(vals["t_end"])

@@ -10,12 +10,17 @@ from __future__ import annotations
 import math
 import sys
 from html import escape
+from io import BytesIO
 
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.colors import to_hex
+from matplotlib.figure import Figure
+from PIL import Image
 
-from ..constants import G
-from ..drop import DropResult
-from .drop import DropData
+from decel.constants import G
+from decel.solvers.drop import DropResult
+from decel.widgets.drop import DropData
 
 __all__ = ["nice_limits", "DropFigure"]
 
@@ -56,7 +61,6 @@ def nice_limits(lo: float, hi: float) -> tuple[float, float]:
 
 class DropFigure:
     """Three panels (motion, accelerations, energy) whose lines are updated in place.
-
     The axis limits are rounded outward (:func:`nice_limits`) and kept while the data stay
     inside and fill at least 60 % of the span, so most updates keep them: then the cached
     background (axes, ticks, legends) is restored and only the lines are drawn (blitting); a
@@ -72,10 +76,7 @@ class DropFigure:
     >>> fig.png()[:4] == b"\\x89PNG"
     True
     """
-
     def __init__(self, *, width: float = 7.0, height: float = 6.6, dpi: float = 72.0) -> None:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
 
         fig = Figure(figsize=(width, height), dpi=dpi)
         self.canvas = FigureCanvasAgg(fig)
@@ -112,7 +113,6 @@ class DropFigure:
     def key_html(self) -> str:
         """The colour key of the lines as HTML (kept out of the figure: legends are slow to
         draw, and this key never changes)."""
-        from matplotlib.colors import to_hex
 
         marks = {"--": "- -", ":": "&#183;&#183;&#183;"}
         rows = []
@@ -182,9 +182,6 @@ class DropFigure:
 
     def png(self) -> bytes:
         """The current drawing as PNG bytes (fast zlib level; no pyplot state)."""
-        from io import BytesIO
-
-        from PIL import Image
 
         buf = BytesIO()
         w, h = self.canvas.get_width_height()

@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import math
 
+import ipywidgets as w
 import numpy as np
 
-from ..params import DropParams
-from .drop import (
+from decel.model.params import DropParams
+from decel.widgets.drop import (
     DROP_CONTROLS,
     NO_GROUND,
     START_CHOICES,
@@ -28,8 +29,8 @@ from .drop import (
     ground_choices,
     readout_html,
 )
-from .drop_figure import DropFigure
-from .small import (
+from decel.widgets.drop_figure import DropFigure
+from decel.widgets.small import (
     SHELL_CONTROLS,
     SPRING_CONTROLS,
     LineFigure,
@@ -47,8 +48,6 @@ _SLIDER_WIDTH = "430px"  # width of a slider row [CSS]
 
 def slider(c: Control, value: float | None = None):
     """A bounded, non-continuous ``FloatSlider`` for ``c`` (bounds widened to hold ``value``)."""
-    import ipywidgets as w
-
     value = c.default if value is None else float(value)
     digits = max(0, -math.floor(math.log10(c.step)))
     return w.FloatSlider(
@@ -70,7 +69,6 @@ def _start_values(base: DropParams | None) -> dict[str, float]:
 
 def drop_explorer(base: DropParams | None = None):
     """The drop explorer: sliders for the drop, figure and readout, updated on every change.
-
     Parameters
     ----------
     base : the drop whose other fields (L0, b, c, e_c, B, Ba, gap, g) are kept and whose
@@ -88,13 +86,12 @@ def drop_explorer(base: DropParams | None = None):
     >>> box.readout.value != before
     True
     """
-
     start = _start_values(base)
     controls = {c.name: slider(c, start.get(c.name)) for c in DROP_CONTROLS}
     controls["variant"] = _dropdown("model variant", VARIANT_CHOICES, "consistent")
     controls["payload_start"] = _dropdown("payload start", START_CHOICES, "equilibrium")
     grounds = ground_choices()
-    if len(grounds) > 1:  # decel.ground is there
+    if len(grounds) > 1:  # decel.paper.grounds is there
         controls["ground"] = _dropdown("ground", grounds, NO_GROUND)
     l0, l1 = controls["l0"], controls["l1"]
     l0.max, l1.min = max(l1.value, l0.min), min(l0.value, l1.max)
@@ -119,8 +116,7 @@ def drop_explorer(base: DropParams | None = None):
 
 def shell_modes_explorer():
     """Mode frequencies [Hz] of the complete spherical shell over E, h, R (and rho, nu).
-
-    Starts at the printed container (``decel.paper_sets.PRINTED_SHELL``); E is on a log
+    Starts at the printed container (``decel.paper.presets.PRINTED_SHELL``); E is on a log
     slider. Returns an ``ipywidgets.VBox`` with the handles of :func:`drop_explorer`.
 
     Examples
@@ -131,8 +127,6 @@ def shell_modes_explorer():
     >>> bool(box.figure.lines["bending"].get_ydata()[2] > before[2])
     True
     """
-    import ipywidgets as w
-
     controls = {}
     for c in SHELL_CONTROLS:
         if c.name == "E":
@@ -161,7 +155,6 @@ def shell_modes_explorer():
 
 def spring_force_explorer():
     """The spring force ``f(z)`` [N] over the pretension ``l1 / l0`` (and k, l0).
-
     Returns an ``ipywidgets.VBox`` with the handles of :func:`drop_explorer`.
 
     Examples
@@ -187,7 +180,6 @@ def spring_force_explorer():
 
 
 def _dropdown(description: str, options, value):
-    import ipywidgets as w
 
     return w.Dropdown(options=options, value=value, description=description,
                       style={"description_width": _DESCRIPTION_WIDTH},
@@ -197,7 +189,6 @@ def _dropdown(description: str, options, value):
 def _assemble(controls: dict, draw, fig, key: str | None = None):
     """Controls left, readout, figure (and its colour ``key``, HTML) right;
     ``draw(values) -> (data, readout html)`` runs on every change."""
-    import ipywidgets as w
 
     readout = w.HTML()
     image = w.Image(format="png")

@@ -12,12 +12,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from io import BytesIO
 
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
-from .. import shell, springs
-from ..paper_sets import PRINTED_SHELL
-from .drop import Control
+from decel import shell, springs
+from decel.paper.presets import PRINTED_SHELL
+from decel.widgets.drop import Control
 
 __all__ = ["SHELL_CONTROLS", "SPRING_CONTROLS", "N_MODES", "compute_shell_modes",
            "shell_readout", "compute_spring_force", "spring_readout", "LineFigure"]
@@ -46,7 +49,6 @@ SPRING_CONTROLS = (
 
 def compute_shell_modes(values: Mapping[str, object]) -> dict[str, object]:
     """Mode frequencies [Hz]: ``{"n": 0..N_MODES, "table": branch x n, "theory": ...}``.
-
     ``values``: E [Pa], h [m], R [m], rho [kg/m^3], nu [-], theory ("classical"/"shear").
 
     Examples
@@ -71,7 +73,6 @@ def shell_readout(data: Mapping[str, object]) -> str:
 
 def compute_spring_force(values: Mapping[str, object]) -> dict[str, object]:
     """``f(z)`` [N] over ``|z| <= 1.5 l1`` with its linear part and the unpretensioned force.
-
     ``values``: k [N/m], l0 [m], ratio = l1 / l0 [-] (>= 1). Returns z [m], f, linear,
     no_pretension [N], and k1 = -f'(0), k3 [N/m, N/m^3] (``f = -k1 z - k3 z^3 + ...``).
 
@@ -98,19 +99,15 @@ def spring_readout(data: Mapping[str, object]) -> str:
 
 class LineFigure:
     """One axes with named lines, updated in place; ``png()`` gives the drawing.
-
     Examples
     --------
     >>> fig = LineFigure(["a"], xlabel="x", ylabel="y")
     >>> fig.set("a", [0, 1], [1, 2]); fig.png()[:4] == b"\\x89PNG"
     True
     """
-
     def __init__(self, names, *, xlabel: str, ylabel: str, logy: bool = False,
                  styles: Mapping[str, dict] | None = None, width: float = 6.0,
                  height: float = 3.6, dpi: float = 72.0) -> None:
-        from matplotlib.backends.backend_agg import FigureCanvasAgg
-        from matplotlib.figure import Figure
 
         self.figure = Figure(figsize=(width, height), dpi=dpi, layout="constrained")
         self.canvas = FigureCanvasAgg(self.figure)
@@ -132,8 +129,6 @@ class LineFigure:
 
     def png(self) -> bytes:
         """The figure as PNG bytes."""
-        from io import BytesIO
-
         buf = BytesIO()
         self.canvas.print_png(buf, pil_kwargs={"compress_level": _PNG_LEVEL})
         return buf.getvalue()

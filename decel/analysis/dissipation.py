@@ -1,0 +1,62 @@
+"""Dissipation rates of a drop: the power [W] of every loss channel along its time axis.
+
+The rates are the integrands of the budget's quadrature states (:mod:`decel.model.energy`),
+evaluated on the stored samples of a :class:`~decel.solvers.drop.DropResult`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from decel.model.energy import DISSIPATION_KEYS
+from decel.model.params import DropParams
+from decel.solvers.drop import DropResult
+from decel.springs import force
+
+__all__ = ["dissipation_rates"]
+
+
+def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
+    """Power [W] of each dissipation channel along ``result``'s time axis, their sum
+    ``"dissipated"`` (= dD/dt) and ``"coupling"`` (= dW/dt, the paper variant's one-way
+    reaction ``-f(z) Z'``; zero in the consistent variant).
+
+    Each rate is the channel's force times the velocity it opposes, evaluated on the state
+    arrays: ``A Z'^2``, ``B |Z'|^3``, ``Delta |Z'|`` (only in contact, ``phase > 0``),
+    ``Ba |Z'|^3``, ``alpha z'^2``, ``delta |z'|``. A stuck degree of freedom has zero
+    velocity, so its Coulomb power is zero. These are exactly the integrands of the
+    quadrature states ``y[4:11]`` (:mod:`decel.model.equations`).
+
+    Examples
+    --------
+    >>> import decel
+    >>> r = decel.simulate(decel.presets["energy-balance"], t_end=0.01)
+    >>> w = dissipation_rates(r)
+    >>> p = r.params
+    >>> bool(abs(w["stokes"][0] - p.A * p.V0**2) < 1e-9 * p.A * p.V0**2)
+    True
+    """
+    if not isinstance(result, DropResult):
+        raise ValueError(f"result = {type(result).__name__} object: must be a DropResult")
+    r = result
+    p: DropParams = r.params
+    contact = (r.phase > 0).astype(float)
+    aZ = np.abs(r.Zdot)
+    out = {
+        "stokes": contact * p.A * r.Zdot**2,
+        "rayleigh": contact * p.B * aZ**3,
+        "coulomb_ground": contact * p.Delta * aZ,
+        "air": p.Ba * aZ**3,
+    }
+    if p.payload:
+        out["payload_viscous"] = p.alpha * r.zdot**2
+        out["payload_coulomb"] = p.delta * np.abs(r.zdot)
+    else:
+        out["payload_viscous"] = np.zeros_like(r.t)
+        out["payload_coulomb"] = np.zeros_like(r.t)
+    out["dissipated"] = np.sum([out[k] for k in DISSIPATION_KEYS], axis=0)
+    if r.variant == "paper" and p.payload:
+        out["coupling"] = -force(r.z, k=p.k, l0=p.l0, l1=p.l1) * r.Zdot
+    else:
+        out["coupling"] = np.zeros_like(r.t)
+    return out

@@ -1,0 +1,170 @@
+"""Ground models (concrete, grass, sand, water): the reading and its mapping onto a drop.
+
+The paper gives no parameters for any ground: every model here is the project's own
+reading, stated below; it is calibrated in the open in :mod:`decel.paper.grounds.calibration`.
+
+Reading (one :class:`Ground` per surface, acting on a base :class:`~decel.model.params.DropParams`)
+    ``stiffness_scale`` s [-] multiplies the whole contact law, ``a, b, c, K -> s a, s b,
+    s c, s K``: a compliant ground in series with the container, which is exact for each
+    power-law term of the contact force when the ground's own law has the same power (two
+    springs ``F = k1 x^p`` and ``F = k2 x^p`` in series give ``F = s k1 x^p`` with
+    ``s = (1 + (k1 / k2)^(1/p))^(-p)``) and an approximation otherwise. ``damping`` [N s/m]
+    is added to the contact's Stokes term ``A`` (losses in the ground: soil, roots, grains);
+    ``drag`` [kg/m] is added to the Rayleigh term ``B`` of the contact force ``-B Z'|Z'|``.
+    Concrete, grass and sand are read as (s, damping); water as (s, drag): a hydrodynamic
+    force ``(1/2) rho_w C pi R^2 Z'^2`` while the container is immersed (``0 <= Z <= L0``;
+    its implied coefficient ``C`` is :func:`drag_coefficient`), with the scaled shell law
+    standing for the (weak) buoyancy and shell. Deeper than ``L0`` the model stops (a drop
+    that "bottoms out" has no peak, see :func:`decel.paper.grounds.tables.peaks`).
+
+The paper's tables, the calibration to them and its base drop
+(:func:`decel.paper.grounds.default_base`) are in :mod:`decel.paper.grounds`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from types import MappingProxyType
+
+from decel import _validate as v
+from decel.model.params import DropParams
+
+__all__ = ["Ground", "GroundReading", "GROUNDS", "CALIBRATED", "ground",
+           "on_ground", "drag_coefficient", "series_scale"]
+
+RHO_WATER = 1000.0  # density of water [kg/m^3]
+
+
+@dataclass(frozen=True)
+class GroundReading:
+    """How one surface is read: the parameter fitted beside the stiffness scale, and why."""
+
+    loss: str  # "damping" (Stokes, N s/m) or "drag" (Rayleigh, kg/m)
+    note: str
+    fitted: bool = True  # False: the base's own ground (the identity)
+
+
+#: the known grounds, in the column order of the paper's tables
+GROUNDS: Mapping[str, GroundReading] = MappingProxyType({
+    "concrete": GroundReading("damping", "the base's own ground (the base is the 2 m drop on "
+                              "concrete): s = 1, no added loss; the reference of the fit",
+                              fitted=False),
+    "grass": GroundReading("damping", "a soft top layer: softer contact, viscous losses of "
+                           "turf and soil"),
+    "sand": GroundReading("damping", "a granular bed: softer contact, viscous (grain) losses"),
+    "water": GroundReading("drag", "hydrodynamic drag (1/2) rho C pi R^2 Z'^2 while immersed; "
+                           "the scaled contact law stands for buoyancy and the shell"),
+})
+
+#: output of ``calibrate()`` (``python -m decel.paper.grounds`` prints it); tests/test_ground.py
+#: re-runs the calibration and checks it still agrees
+CALIBRATED: Mapping[str, Mapping[str, float]] = MappingProxyType({
+    "concrete": {"stiffness_scale": 1.0, "damping": 0.0, "drag": 0.0},
+    "grass": {"stiffness_scale": 10.0, "damping": 475.409, "drag": 0.0},
+    "sand": {"stiffness_scale": 0.019326, "damping": 500.0, "drag": 0.0},
+    "water": {"stiffness_scale": 0.0720511, "damping": 0.0, "drag": 79.8213},
+})
+
+
+def _known(name: str) -> str:
+    if name not in GROUNDS:
+        raise ValueError(f"ground {name!r}: unknown; known grounds: {', '.join(GROUNDS)}")
+    return name
+
+
+@dataclass(frozen=True, kw_only=True)
+class Ground:
+    """One ground: its name (one of :data:`GROUNDS`) and its three parameters.
+
+    stiffness_scale : factor s on the contact law a, b, c, K [-] (> 0; 1 = the base).
+    damping : Stokes damping added to ``A`` [N s/m]; drag : Rayleigh drag added to ``B`` [kg/m].
+
+    Examples
+    --------
+    >>> Ground(name="sand", stiffness_scale=0.5).damping
+    0.0
+    >>> Ground(name="mud")
+    Traceback (most recent call last):
+    ...
+    ValueError: ground 'mud': unknown; known grounds: concrete, grass, sand, water
+    """
+
+    name: str
+    stiffness_scale: float = 1.0
+    damping: float = 0.0
+    drag: float = 0.0
+
+    def __post_init__(self) -> None:
+        _known(self.name)
+        v.positive("stiffness_scale", self.stiffness_scale, "-")
+        v.nonnegative("damping", self.damping, "N s/m")
+        v.nonnegative("drag", self.drag, "kg/m")
+
+
+
+
+def on_ground(params: DropParams, ground: Ground) -> DropParams:
+    """The drop ``params`` on ``ground``: ``a, b, c, K`` times s, ``A + damping``, ``B + drag``.
+
+    Examples
+    --------
+    >>> p = DropParams(K=1000.0, A=2.0)
+    >>> q = on_ground(p, Ground(name="grass", stiffness_scale=0.5, damping=3.0))
+    >>> q.a, q.K, q.A, q.B
+    (3000.0, 500.0, 5.0, 0.0)
+    """
+    if not isinstance(params, DropParams):
+        raise ValueError(f"params = {params!r}: must be a decel.DropParams")
+    if not isinstance(ground, Ground):
+        raise ValueError(f"ground = {ground!r}: must be a decel.analysis.ground.Ground "
+                         "(see ground())")
+    s = ground.stiffness_scale
+    return params.replace(a=s * params.a, b=s * params.b, c=s * params.c, K=s * params.K,
+                          A=params.A + ground.damping, B=params.B + ground.drag)
+
+
+def ground(name: str) -> Ground:
+    """The calibrated ground ``name`` (from :data:`CALIBRATED`, the committed fit).
+
+    Examples
+    --------
+    >>> ground("water").name
+    'water'
+    """
+    _known(name)
+    if name not in CALIBRATED:
+        raise ValueError(f"ground {name!r}: not calibrated; run python -m decel.paper.grounds")
+    return Ground(name=name, **CALIBRATED[name])
+
+
+def series_scale(*, k_container: float, k_ground: float, p: float) -> float:
+    """Scale s [-] of two power-law springs ``F = k x^p`` in series (container, then ground).
+
+    ``x = (F / k1)^(1/p) + (F / k2)^(1/p)`` gives ``F = s k1 x^p`` with
+    ``s = (1 + (k1 / k2)^(1/p))^(-p)``: the exact reading of :attr:`Ground.stiffness_scale`
+    for one power-law term. Units of ``k``: N/m^p (both alike); ``p`` > 0 [-].
+
+    Examples
+    --------
+    >>> series_scale(k_container=1.0, k_ground=1.0, p=1.0)    # two equal linear springs
+    0.5
+    """
+    k1 = v.positive("k_container", k_container, "N/m^p")
+    k2 = v.positive("k_ground", k_ground, "N/m^p")
+    p = v.positive("p", p, "-")
+    return float((1.0 + (k1 / k2) ** (1.0 / p)) ** (-p))
+
+
+def drag_coefficient(drag: float, *, R: float) -> float:
+    """Coefficient ``C = 2 B / (rho_w pi R^2)`` [-] of a drag ``B`` [kg/m] on a sphere ``R`` [m].
+
+    Examples
+    --------
+    >>> round(drag_coefficient(0.5 * RHO_WATER * math.pi * 0.1**2, R=0.1), 12)
+    1.0
+    """
+    drag = v.nonnegative("drag", drag, "kg/m")
+    R = v.positive("R", R, "m")
+    return 2.0 * drag / (RHO_WATER * math.pi * R * R)

@@ -1,0 +1,143 @@
+"""Phases I-IV of an impact, counted bounces and oscillations, and wall contact, from a run.
+
+The paper (text of Fig. "theoryexp3concrete2") describes the coupled motion as repeated
+phases: I the container hits and compresses to its lowest point; II the payload travels
+down to its lowest point relative to the container; III the payload rises to its highest
+relative point and pulls the container; IV the container lifts off to its highest point
+while the payload swings the opposite way. :func:`impact_phases` places these boundaries
+on the computed motion -- never by hand:
+
+- ``I``: from a touch-down (t = 0 for a run that starts at impact) to the first minimum of
+  ``Z`` in that contact (``Z'`` changes sign from - to +);
+- ``II``: to the next minimum of ``z`` (``z'`` from - to +);
+- ``III``: to the next maximum of ``z`` (``z'`` from + to -);
+- ``IV``: to the next maximum of ``Z`` (``Z'`` from + to -) or the next touch-down,
+  whichever comes first; the next cycle starts at the next touch-down.
+
+A cycle's phases never run past the next touch-down: a boundary that would fall after it
+ends that cycle's list there (the next cycle starts afresh).
+
+Zero crossings are found on the samples by linear interpolation of the velocity (events
+such as ``Z-turn`` put samples exactly on them). A phase whose end is not reached by the
+end of the run is not reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillations",
+           "wall_hit"]
+
+
+@dataclass(frozen=True)
+class Phase:
+    """One phase: ``label`` in I..IV, the ``cycle`` it belongs to (0, 1, ...), times [s]."""
+
+    label: str
+    cycle: int
+    t0: float
+    t1: float
+
+
+def crossings(t, x, direction: int) -> np.ndarray:
+    """Times [s] at which ``x`` changes sign, upward (``direction=+1``) or downward (-1).
+
+    Samples with ``x == 0`` carry no sign; the crossing between the last sample of one sign
+    and the first of the other is placed by linear interpolation.
+
+    Examples
+    --------
+    >>> tt = np.linspace(0.0, 1.0, 101)
+    >>> crossings(tt, np.sin(2 * np.pi * tt) - 0.0, -1).round(6).tolist()
+    [0.5]
+    """
+    t = np.asarray(t, dtype=float)
+    x = np.asarray(x, dtype=float)
+    nz = np.flatnonzero(x != 0.0)
+    if nz.size < 2:
+        return np.empty(0)
+    s = np.sign(x[nz])
+    flips = np.flatnonzero(s[1:] != s[:-1])
+    a, b = nz[flips], nz[flips + 1]
+    up = s[flips + 1] > 0
+    keep = up if direction > 0 else ~up
+    a, b = a[keep], b[keep]
+    frac = x[a] / (x[a] - x[b])
+    return t[a] + (t[b] - t[a]) * frac
+
+
+def _first_after(times: np.ndarray, t: float) -> float | None:
+    later = times[times > t]
+    return float(later[0]) if later.size else None
+
+
+def impact_phases(result) -> list[Phase]:
+    """Phases I-IV of every cycle of a :class:`decel.solvers.drop.DropResult` (see module
+    docstring).
+
+    Examples
+    --------
+    >>> import decel
+    >>> r = decel.simulate(decel.presets["concrete-2m"], t_end=0.5)
+    >>> [ph.label for ph in impact_phases(r)][:4]
+    ['I', 'II', 'III', 'IV']
+    """
+    t = result.t
+    touches = [0.0] if result.params.gap == 0.0 else []
+    touches += [e.t for e in result.events if e.kind == "touch"]
+    Z_min = crossings(t, result.Zdot, +1)
+    Z_max = crossings(t, result.Zdot, -1)
+    z_min = crossings(t, result.zdot, +1)
+    z_max = crossings(t, result.zdot, -1)
+    phases: list[Phase] = []
+    for cycle, t0 in enumerate(touches):
+        nxt = [x for x in touches if x > t0]
+        t_next = nxt[0] if nxt else np.inf  # a cycle's phases end by the next touch-down
+        b1 = _first_after(Z_min, t0)
+        if b1 is None or b1 > t_next:
+            continue
+        phases.append(Phase("I", cycle, t0, b1))
+        b2 = _first_after(z_min, b1)
+        if b2 is None or b2 > t_next:
+            continue
+        phases.append(Phase("II", cycle, b1, b2))
+        b3 = _first_after(z_max, b2)
+        if b3 is None or b3 > t_next:
+            continue
+        phases.append(Phase("III", cycle, b2, b3))
+        apex = _first_after(Z_max, b3)
+        ends = [x for x in (apex, t_next) if x is not None and np.isfinite(x)]
+        if not ends:
+            continue
+        phases.append(Phase("IV", cycle, b3, min(ends)))
+    return phases
+
+
+def bounces(result) -> int:
+    """Number of lift-offs of the container (``lift`` events) in the run."""
+    return sum(1 for e in result.events if e.kind == "lift")
+
+
+def payload_oscillations(result) -> float:
+    """Full relative oscillations of the payload in the run: sign changes of ``z'`` / 2."""
+    n = crossings(result.t, result.zdot, +1).size + crossings(result.t, result.zdot, -1).size
+    return n / 2.0
+
+
+def wall_hit(result, *, clearance: float) -> float | None:
+    """First time [s] at which ``|z|`` reaches ``clearance`` [m] (the payload touches the inner
+    wall, for a clearance = inner radius minus the payload's half height), else None."""
+    if not clearance > 0.0:
+        raise ValueError(f"clearance [m] = {clearance!r}: must be > 0")
+    over = np.flatnonzero(np.abs(result.z) >= clearance)
+    if over.size == 0:
+        return None
+    i = int(over[0])
+    if i == 0:
+        return float(result.t[0])
+    z0, z1 = abs(result.z[i - 1]), abs(result.z[i])
+    frac = (clearance - z0) / (z1 - z0) if z1 != z0 else 1.0
+    return float(result.t[i - 1] + (result.t[i] - result.t[i - 1]) * frac)

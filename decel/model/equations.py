@@ -1,0 +1,180 @@
+"""Pure right-hand sides of the coupled container-payload impact model.
+
+State ``y = [Z, Zd, z, zd, D_stokes, D_rayleigh, D_coulomb, D_air, D_alpha, D_delta,
+W_coupling, S]``:
+
+- ``Z`` [m], ``Zd`` [m/s]: height of the container's centre of mass above ground, its velocity;
+- ``z`` [m], ``zd`` [m/s]: payload displacement relative to the container, its rate;
+- the next seven entries [J] integrate the power of each dissipative mechanism and, for the
+  ``"paper"`` variant, the work its one-way coupling injects (see :mod:`decel.model.energy`);
+- ``S`` [m^2/s] integrates ``Zd * zd``, the paper's synchronism measure (Eq. "444ut").
+
+Forces (upward positive). Contact acts while ``0 <= Z <= L0`` with deflection ``e = L0 - Z``:
+elastic ``C_el = a sqrt(e) + K e + b e^2`` (phase I) or ``4 a sqrt(e) + K e + c`` (phase II),
+Stokes ``-A Zd``, Rayleigh ``-B Zd |Zd|`` and Coulomb ``-Delta sign(Zd)``; air drag
+``-Ba Zd |Zd|`` always. Between payload and container: spring ``f(z)``, viscous ``-alpha zd``,
+Coulomb ``-delta sign(zd)``.
+
+Variants
+--------
+``"paper"`` (as printed, Eqs. "MainModelEq.Container" and "MainModelEq.Paylod")::
+
+    M Z''       = -M g + C - f(z)
+    (M + m) z'' = -m g + f(z) - alpha z' - delta sign(z')
+
+``"consistent"`` (relative coordinate with the right inertia and the full reaction)::
+
+    M Z''          = -M g + C - P,    P = f(z) - alpha z' - delta sign(z')
+    m (Z'' + z'')  = -m g + P
+
+Coulomb terms are never evaluated at a zero velocity: a :class:`Mode` fixes the sign of each
+sliding velocity for a whole segment, or marks a degree of freedom as stuck (velocity 0,
+acceleration 0, friction force whatever holds it, reported so the driver can check it
+stays below its limit). The driver (:mod:`decel.simulate`) switches modes at events.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from decel.constants import VARIANTS
+from decel.model.params import DropParams
+
+__all__ = ["Mode", "Forces", "VARIANTS", "N_STATE", "forces", "rhs", "contact_elastic"]
+
+N_STATE = 12  # length of the state vector [-]
+
+
+class Mode(NamedTuple):
+    """Discrete state of one smooth segment.
+
+    contact : the container touches the ground (``0 <= Z <= L0``).
+    phase : shell phase, 1 (flattened) or 2 (buckled).
+    sZ : sign used for the container velocity in the sign terms, +1/-1, or 0 when the container
+        sticks (only in contact with ``Delta > 0``).
+    sz : the same for the payload's relative velocity; 0 when it sticks (``delta > 0``).
+    """
+
+    contact: bool
+    phase: int
+    sZ: int
+    sz: int
+
+
+class Forces(NamedTuple):
+    """Accelerations and friction forces at one state (SI)."""
+
+    Zdd: float  # container acceleration [m/s^2]
+    zdd: float  # payload acceleration relative to the container [m/s^2]
+    phi_Z: float  # Coulomb force of the ground on the container [N]
+    phi_z: float  # Coulomb force of the container on the payload [N]
+    elastic: float  # elastic contact force on the container [N]
+    spring: float  # spring force f(z) on the payload [N]
+
+
+def contact_elastic(e: float, p: DropParams, phase: int) -> float:
+    """Elastic contact force [N] at deflection ``e`` [m] (>= 0) in shell ``phase`` 1 or 2."""
+    r = math.sqrt(e)
+    if phase == 1:
+        return p.a * r + p.K * e + p.b * e * e
+    return 4.0 * p.a * r + p.K * e + p.c
+
+
+def _spring(z: float, p: DropParams) -> float:
+    s = math.sqrt(z * z + p.l1 * p.l1)
+    return -4.0 * p.k * z * (s - p.l0) / s
+
+
+def forces(y, p: DropParams, mode: Mode, variant: str) -> Forces:
+    """Accelerations and friction forces at state ``y`` in ``mode`` for ``variant``.
+
+    Parameters
+    ----------
+    y : sequence, the state (only ``y[0:4]`` is read) [m, m/s, m, m/s].
+    p : the drop's parameters.
+    mode : the segment's :class:`Mode`.
+    variant : ``"paper"`` or ``"consistent"``.
+
+    Examples
+    --------
+    >>> p = DropParams(delta=0.0)
+    >>> f = forces([1.0, -2.0, 0.0, 0.0], p, Mode(False, 1, -1, -1), "consistent")
+    >>> round(f.Zdd, 6), round(f.zdd, 6)    # free fall, springs unloaded: no relative motion
+    (-9.81, 0.0)
+    """
+    Z, Zd, z, zd = y[0], y[1], y[2], y[3]
+    g, M = p.g, p.M
+    sZ, sz = mode.sZ, mode.sz
+    # external forces on the container except its Coulomb friction
+    F_Z = -M * g - p.Ba * sZ * Zd * Zd
+    elastic = 0.0
+    phi_Z = 0.0
+    if mode.contact:
+        elastic = contact_elastic(max(p.L0 - Z, 0.0), p, mode.phase)
+        F_Z += elastic - p.A * Zd - p.B * sZ * Zd * Zd
+        phi_Z = -p.Delta * sZ
+    if not p.payload:
+        if sZ == 0:
+            return Forces(0.0, 0.0, -F_Z, 0.0, elastic, 0.0)
+        return Forces((F_Z + phi_Z) / M, 0.0, phi_Z, 0.0, elastic, 0.0)
+    m = p.m
+    f = _spring(z, p)
+    P0 = f - p.alpha * zd  # internal force on the payload except its Coulomb friction
+    if variant == "consistent":
+        if sz != 0:
+            phi_z = -p.delta * sz
+            if sZ != 0:
+                Zdd = (F_Z + phi_Z - P0 - phi_z) / M
+            else:
+                Zdd = 0.0
+                phi_Z = -(F_Z - P0 - phi_z)
+            zdd = (-m * g + P0 + phi_z) / m - Zdd
+        else:
+            zdd = 0.0
+            if sZ != 0:
+                Zdd = (F_Z + phi_Z - m * g) / (M + m)
+            else:
+                Zdd = 0.0
+                phi_Z = -(F_Z - m * g)
+            phi_z = m * Zdd + m * g - P0
+        return Forces(Zdd, zdd, phi_Z, phi_z, elastic, f)
+    # variant "paper", as printed: one-way reaction f(z), payload inertia M + m
+    if sZ != 0:
+        Zdd = (F_Z + phi_Z - f) / M
+    else:
+        Zdd = 0.0
+        phi_Z = -(F_Z - f)
+    if sz != 0:
+        phi_z = -p.delta * sz
+        zdd = (-m * g + P0 + phi_z) / (M + m)
+    else:
+        zdd = 0.0
+        phi_z = m * g - P0
+    return Forces(Zdd, zdd, phi_Z, phi_z, elastic, f)
+
+
+def rhs(t: float, y, p: DropParams, mode: Mode, variant: str) -> list[float]:
+    """Time derivative of the state ``y`` (see the module docstring) in a smooth segment.
+
+    Pure: depends only on its arguments. ``t`` [s] is unused (the model is autonomous) and kept
+    for the ``solve_ivp`` signature, e.g. ``solve_ivp(rhs, span, y0, args=(p, mode, variant))``.
+    """
+    Zd, zd = y[1], y[3]
+    fr = forces(y, p, mode, variant)
+    contact = mode.contact
+    aZ = abs(Zd)
+    return [
+        Zd,
+        fr.Zdd,
+        zd,
+        fr.zdd,
+        p.A * Zd * Zd if contact else 0.0,
+        p.B * aZ * Zd * Zd if contact else 0.0,
+        -fr.phi_Z * Zd,
+        p.Ba * aZ * Zd * Zd,
+        p.alpha * zd * zd if p.payload else 0.0,
+        -fr.phi_z * zd if p.payload else 0.0,
+        -fr.spring * Zd if variant == "paper" else 0.0,
+        Zd * zd,
+    ]

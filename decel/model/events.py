@@ -1,0 +1,123 @@
+"""The events of the coupled model: the guards of a mode and the switch at each event.
+
+The model (:mod:`decel.model.equations`) is smooth between events. :class:`Switcher` gives,
+for the current :class:`~decel.model.equations.Mode`, the guard functions (positive while the
+segment is valid, crossing zero from above ends it) and the new mode when one fires (stick or
+slide at a turn, from the holding force [N] against ``Delta`` or ``delta`` [N]), as listed
+in :data:`EVENT_TABLE`.
+
+The solvers (:func:`decel.simulate`, :func:`decel.sweep`) stop exactly at each event and
+restart in the new mode, so no step straddles a kink of the right-hand side.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+from decel.model.equations import Mode, forces
+from decel.model.params import DropParams
+
+__all__ = ["Switcher", "sign", "EventRow", "EVENT_TABLE", "EVENT_KINDS"]
+
+
+
+class EventRow(NamedTuple):
+    """One row of the event table: the event's name, its guard and the switch it makes."""
+
+    kind: str
+    guard: str
+    switch: str
+
+
+#: the event table: every event of the model, its guard (positive while the segment is
+#: valid) and the switch when the guard reaches zero
+EVENT_TABLE: tuple[EventRow, ...] = (
+    EventRow("touch", "Z - L0 (airborne)", "contact on, phase I"),
+    EventRow("lift", "L0 - Z (contact)", "contact off"),
+    EventRow("bottom", "Z (contact)", "error: the deflection reached L0"),
+    EventRow("phase", "e_c - e (phase I) / e - e_c (phase II)", "phase II / phase I"),
+    EventRow("Z-turn", "sZ Zd (container sliding)",
+             "stick if the holding force <= Delta, else slide back"),
+    EventRow("Z-release", "Delta - |phi_Z| (container stuck)", "slide along the net force"),
+    EventRow("z-turn", "sz zd (payload sliding)", "as Z-turn, with delta"),
+    EventRow("z-release", "delta - |phi_z| (payload stuck)", "as Z-release"),
+)
+#: the event kinds, in the order of :data:`EVENT_TABLE`
+EVENT_KINDS = tuple(row.kind for row in EVENT_TABLE)
+
+
+def sign(x: float) -> int:
+    return 1 if x > 0.0 else -1
+
+
+class Switcher:
+    """Guards of a mode and the decisions at its events (kept out of the pure model)."""
+
+    def __init__(self, p: DropParams, variant: str):
+        self.p, self.variant = p, variant
+
+    def container_turn(self, y, mode: Mode) -> int:
+        p = self.p
+        if mode.contact and p.Delta > 0.0:
+            held = forces(y, p, mode._replace(sZ=0), self.variant).phi_Z
+            return 0 if abs(held) <= p.Delta else -sign(held)
+        acc = forces(y, p, mode._replace(sZ=1), self.variant).Zdd
+        return sign(acc) if acc != 0.0 else -mode.sZ
+
+    def payload_turn(self, y, mode: Mode) -> int:
+        p = self.p
+        if not p.payload:
+            return 1
+        if p.delta > 0.0:
+            held = forces(y, p, mode._replace(sz=0), self.variant).phi_z
+            return 0 if abs(held) <= p.delta else -sign(held)
+        acc = forces(y, p, mode._replace(sz=1), self.variant).zdd
+        return sign(acc) if acc != 0.0 else -mode.sz
+
+    def guards(self, mode: Mode):
+        p, var = self.p, self.variant
+        out = []
+        if mode.contact:
+            out.append(("lift", lambda y: p.L0 - y[0]))
+            out.append(("bottom", lambda y: y[0]))
+            if not math.isinf(p.e_c):
+                s = 1.0 if mode.phase == 1 else -1.0
+                out.append(("phase", lambda y: s * (p.e_c - (p.L0 - y[0]))))
+        else:
+            out.append(("touch", lambda y: y[0] - p.L0))
+        if mode.sZ == 0:
+            out.append(("Z-release", lambda y: p.Delta - abs(forces(y, p, mode, var).phi_Z)))
+        elif (mode.contact and (p.Delta > 0.0 or p.B > 0.0)) or p.Ba > 0.0:
+            sZ = mode.sZ
+            out.append(("Z-turn", lambda y: sZ * y[1]))
+        if p.payload and p.delta > 0.0:
+            if mode.sz == 0:
+                out.append(("z-release", lambda y: p.delta - abs(forces(y, p, mode, var).phi_z)))
+            else:
+                sz = mode.sz
+                out.append(("z-turn", lambda y: sz * y[3]))
+        return out
+
+    def switch(self, kind: str, y, mode: Mode) -> Mode | None:
+        """The mode after event ``kind`` at state ``y`` (changed in place where a velocity is
+        set to zero at a turn); ``None`` for a terminal event (``"bottom"``)."""
+        if kind == "touch":
+            return Mode(True, 1, sign(y[1]), mode.sz)
+        if kind == "lift":
+            return Mode(False, 1, sign(y[1]), mode.sz)
+        if kind == "bottom":
+            return None  # terminal: the contact model no longer applies (the driver says why)
+        if kind == "phase":
+            return mode._replace(phase=3 - mode.phase)
+        if kind == "Z-turn":
+            y[1] = 0.0
+            return mode._replace(sZ=self.container_turn(y, mode))
+        if kind == "Z-release":
+            return mode._replace(sZ=-sign(forces(y, self.p, mode, self.variant).phi_Z))
+        if kind == "z-turn":
+            y[3] = 0.0
+            return mode._replace(sz=self.payload_turn(y, mode))
+        if kind == "z-release":
+            return mode._replace(sz=-sign(forces(y, self.p, mode, self.variant).phi_z))
+        raise AssertionError(kind)  # pragma: no cover

@@ -1,0 +1,161 @@
+"""Parameters of one drop: a frozen, keyword-only dataclass with every default in one place.
+
+Variants of a parameter set are made with :func:`dataclasses.replace`; every field is checked
+in ``__post_init__`` so a bad value fails where it is made, naming the field and its unit.
+
+The defaults are the energy-balance example of the paper (Fig. "diffgeomfluid12"): a 1 kg
+container of contact height 0.15 m holding a 0.5 kg payload on four 1200 N/m springs
+(``l0 = l1 = 0.09`` m), Hertz coefficient ``a`` ("epsilon") 6000 N/m^(1/2), dropped at the
+impact speed of a 2 m free fall.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields, replace
+
+from decel import _validate as v
+from decel.constants import G
+
+__all__ = ["DropParams", "impact_speed", "UNITS"]
+
+#: unit of every field of :class:`DropParams`
+UNITS = {
+    "M": "kg",
+    "m": "kg",
+    "k": "N/m",
+    "l0": "m",
+    "l1": "m",
+    "L0": "m",
+    "a": "N/m^(1/2)",
+    "b": "N/m^2",
+    "c": "N",
+    "e_c": "m",
+    "K": "N/m",
+    "A": "N s/m",
+    "B": "kg/m",
+    "Delta": "N",
+    "Ba": "kg/m",
+    "alpha": "N s/m",
+    "delta": "N",
+    "V0": "m/s",
+    "gap": "m",
+    "g": "m/s^2",
+}
+
+_PAYLOAD_STARTS = ("equilibrium", "unloaded")
+_H_DEFAULT = 2.0  # drop height behind the default impact speed [m]
+
+
+def impact_speed(H: float, g: float = G) -> float:
+    """Impact speed [m/s] of a drag-free fall from height ``H`` [m]: ``sqrt(2 g H)``.
+
+    Examples
+    --------
+    >>> round(impact_speed(2.0), 4)
+    6.2642
+    """
+    H = v.nonnegative("H", H, "m")
+    g = v.positive("g", g, "m/s^2")
+    return math.sqrt(2.0 * g * H)
+
+
+@dataclass(frozen=True, kw_only=True)
+class DropParams:
+    """One drop of the container with its suspended payload (SI units).
+
+    Container and contact
+        M : container mass [kg] (without the payload).
+        L0 : height of the container's centre of mass above its lowest point [m]; contact
+            acts while ``0 <= Z <= L0``, with deflection ``e = L0 - Z``.
+        a : Hertz coefficient of the shell (the figures' "epsilon") [N/m^(1/2)].
+        b : cubic-energy coefficient of phase I [N/m^2].
+        c : constant force of phase II [N].
+        e_c : critical deflection of the phase I -> II change [m]; ``inf`` for none.
+        K : linear contact stiffness [N/m]; not in the printed equations, used only to read
+            the fitted "K" of the concrete drop (zero by default).
+        A : Stokes damping during contact [N s/m].
+        B : Rayleigh (quadratic) damping during contact [kg/m].
+        Delta : Coulomb friction force during contact [N].
+        Ba : quadratic air drag ``rho C_D pi R^2 / 2`` [kg/m], always on.
+    Payload suspension
+        m : payload mass [kg].
+        k : stiffness of each of the four springs [N/m].
+        l0 : rest length of each spring [m].
+        l1 : length of each spring with the payload centred [m] (``l1 >= l0``).
+        alpha : viscous damping of the payload motion [N s/m].
+        delta : Coulomb friction of the payload motion [N].
+        payload : ``False`` for an empty container (payload and springs ignored).
+    Initial state
+        V0 : downward speed at t = 0 [m/s] (> 0).
+        gap : height of the container's lowest point above ground at t = 0 [m]; 0 starts at
+            impact.
+        payload_start : ``"equilibrium"`` (paper: z(0) = z_eq) or ``"unloaded"`` (z(0) = 0,
+            the state after a free fall).
+        g : gravitational acceleration [m/s^2].
+
+    Examples
+    --------
+    >>> p = DropParams()
+    >>> q = replace(p, k=2000.0)
+    >>> q.k, p.k
+    (2000.0, 1200.0)
+    >>> DropParams(M=-1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: M [kg] = -1.0: must be > 0
+    """
+
+    M: float = 1.0
+    m: float = 0.5
+    k: float = 1200.0
+    l0: float = 0.09
+    l1: float = 0.09
+    L0: float = 0.15
+    a: float = 6000.0
+    b: float = 0.0
+    c: float = 0.0
+    e_c: float = math.inf
+    K: float = 0.0
+    A: float = 80.2
+    B: float = 0.0
+    Delta: float = 1.13
+    Ba: float = 0.0
+    alpha: float = 0.5
+    delta: float = 8.0
+    V0: float = math.sqrt(2.0 * G * _H_DEFAULT)  # impact speed of a 2 m fall [m/s]
+    gap: float = 0.0
+    payload_start: str = "equilibrium"
+    payload: bool = True
+    g: float = G
+
+    def __post_init__(self) -> None:
+        for name in ("M", "m", "k", "l0", "l1", "L0", "V0", "g"):
+            v.positive(name, getattr(self, name), UNITS[name])
+        for name in ("a", "b", "c", "K", "A", "B", "Delta", "Ba", "alpha", "delta", "gap"):
+            v.nonnegative(name, getattr(self, name), UNITS[name])
+        try:
+            e_c = float(self.e_c)
+        except (TypeError, ValueError):
+            raise ValueError(
+                f"e_c [m] = {self.e_c!r}: must be a real number > 0 (or inf)") from None
+        if math.isnan(e_c) or e_c <= 0.0:
+            raise ValueError(f"e_c [m] = {self.e_c!r}: must be > 0 (or inf for no phase II)")
+        if self.a == 0.0 and self.b == 0.0 and self.K == 0.0:
+            raise ValueError("a, b, K: at least one contact stiffness must be > 0")
+        if self.payload and self.l1 < self.l0:
+            raise ValueError(
+                f"l1 [m] = {self.l1!r} < l0 [m] = {self.l0!r}: compressed springs leave the "
+                "centred payload without a stable equilibrium; need l1 >= l0"
+            )
+        v.choice("payload_start", self.payload_start, _PAYLOAD_STARTS)
+        if not isinstance(self.payload, bool):
+            raise ValueError(f"payload = {self.payload!r}: must be True or False")
+
+    def replace(self, **changes) -> DropParams:
+        """``dataclasses.replace`` with a clear error for an unknown field name."""
+        known = {f.name for f in fields(self)}
+        unknown = sorted(set(changes) - known)
+        if unknown:
+            raise ValueError(f"unknown DropParams field(s) {unknown}; known: {sorted(known)}")
+        return replace(self, **changes)

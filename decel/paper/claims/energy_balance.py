@@ -1,0 +1,256 @@
+"""Claims of the chapter "Energy balance" (book/energy_balance.ipynb).
+
+The paper's energy-balance statements (Sec. "Impact modeling", text after Fig.
+"theoryexp3concrete2" and around Figs. "diffgeomfluid1q", "diffgeomfluid12") turned into
+numbers computed from simulated drops. The paper prints no parameters for Fig.
+"diffgeomfluid1q" ("one typical impact"); the claims use the preset ``"energy-balance"``
+(Fig. "diffgeomfluid12", H = 2 m, not printed) in both variants, and, for the two-stage
+passage, also the empty container of Fig. "justsphere" (preset ``"empty-concrete"``), which
+the passage describes. Times are measured from the impact (the first contact).
+
+Definitions (each claim's ``quantity`` repeats them):
+
+- *ground channels*: Stokes + Rayleigh + ground Coulomb (act only in contact); *payload
+  channels*: payload viscous + payload Coulomb (the "regular friction" of the springs).
+- *first bounce*: from the impact to the container's second touchdown (or the horizon).
+- *end of stage 1* (:func:`stage1_end`): the last time in the first bounce at which the
+  ground channels dissipate faster than the payload channels.
+- *stage-2 duration* (:func:`stage2_duration`): from the end of stage 1 until 90 % of the
+  energy dissipated between the end of stage 1 and the horizon has been dissipated (a
+  settling time); the named change reads the duration as the e-folding (63 %) time.
+
+Tolerances: ``STAGE_RTOL`` = 10 % for the two-digit "15 ms" and "~60 ms" (as the ledger's
+"about 600 g"); ``LAG_TOL`` = 1 ms for "at minimum total kinetic energy" (printed: no lag):
+6 % of the 15.8 ms first contact, about what can be read off a printed figure whose axis
+spans some 100 ms, and 20 times the sampling step ``MAX_STEP``.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cache
+
+import numpy as np
+
+from decel.analysis.dissipation import dissipation_rates
+from decel.paper.ledger import Claim
+from decel.paper.presets import PRESETS as presets
+from decel.solvers.drop import simulate
+
+__all__ = ["claims", "CHAPTER", "HORIZON", "MAX_STEP", "STAGE_RTOL", "LAG_TOL",
+           "STAGE2_FRACTION", "EFOLD_FRACTION", "run", "first_bounce", "stage1_end",
+           "ground_share", "stage2_duration", "stage2_payload_share", "peak_time",
+           "kinetic_min_time", "potential_max_time", "GROUND_KEYS", "PAYLOAD_KEYS"]
+
+CHAPTER = "energy_balance"
+HORIZON = 0.5  # simulated time: both variants airborne, before the next landing [s]
+MAX_STEP = 5e-5  # largest solver step, the time resolution of the event times [s]
+STAGE_RTOL = 0.10  # tolerance of the two-digit "15 ms" and "~60 ms" [-]
+LAG_TOL = 1.0  # tolerance of a printed zero lag [ms]
+STAGE1_WINDOW = 0.015  # the printed "first 15 ms" [s]
+STAGE2_FRACTION = 0.9  # share of the stage-2 dissipation that ends stage 2 [-]
+EFOLD_FRACTION = 1.0 - math.exp(-1.0)  # e-folding reading of a duration [-]
+DOMINANT = 50.0  # "dominated by": more than half of the dissipated energy [%]
+GROUND_KEYS = ("stokes", "rayleigh", "coulomb_ground")
+PAYLOAD_KEYS = ("payload_viscous", "payload_coulomb")
+_MS = 1e3  # s -> ms [ms/s]
+_PCT = 100.0  # fraction -> per cent [%]
+
+
+@cache
+def run(preset: str = "energy-balance", variant: str = "consistent"):
+    """The drop behind the claims: ``preset`` up to ``HORIZON`` with steps <= ``MAX_STEP``."""
+    return simulate(presets[preset], t_end=HORIZON, variant=variant, max_step=MAX_STEP)
+
+
+def first_bounce(r) -> tuple[float, float, float]:
+    """``(t_impact, t_lift, t_touch2)`` [s]: first contact, first lift-off, the next
+    touchdown (or the end of ``r``)."""
+    touches = [e.t for e in r.events if e.kind == "touch"]
+    t_imp = 0.0 if r.params.gap == 0.0 else touches[0]
+    lifts = [e.t for e in r.events if e.kind == "lift" and e.t > t_imp]
+    t_lift = lifts[0] if lifts else float(r.t[-1])
+    later = [t for t in touches if t > t_lift]
+    return t_imp, t_lift, (later[0] if later else float(r.t[-1]))
+
+
+def _rates(r):
+
+    w = dissipation_rates(r)
+    return sum(w[k] for k in GROUND_KEYS), sum(w[k] for k in PAYLOAD_KEYS)
+
+
+def stage1_end(r) -> float:
+    """End of stage 1 [s after impact]: the last time of the first bounce at which the
+    ground channels' dissipation rate exceeds the payload channels'."""
+    t_imp, _, t2 = first_bounce(r)
+    ground, payload = _rates(r)
+    sel = (r.t >= t_imp) & (r.t < t2) & (ground > payload)
+    return float(r.t[sel].max()) - t_imp
+
+
+def _sum(r, keys):
+    return sum(r.energy[k] for k in keys)
+
+
+def ground_share(r, window: float = STAGE1_WINDOW) -> float:
+    """Share [-] of the ground channels in the energy dissipated in the first ``window``
+    [s] after impact."""
+    t_imp = first_bounce(r)[0]
+    t = t_imp + window
+    d = float(np.interp(t, r.t, r.energy["dissipated"]))
+    return float(np.interp(t, r.t, _sum(r, GROUND_KEYS))) / d if d > 0.0 else 0.0
+
+
+def stage2_duration(r, fraction: float = STAGE2_FRACTION) -> float:
+    """Stage-2 duration [s]: from the end of stage 1 until ``fraction`` of the energy
+    dissipated between then and the end of ``r`` has been dissipated (0 if none is)."""
+    t_imp = first_bounce(r)[0]
+    t1 = t_imp + stage1_end(r)
+    D = r.energy["dissipated"]
+    d1 = float(np.interp(t1, r.t, D))
+    span = float(D[-1]) - d1
+    if span <= 1e-9 * r.energy["total"][0]:
+        return 0.0
+    target = d1 + fraction * span
+    i = int(np.argmax((r.t > t1) & (D >= target)))
+    t_hit = float(np.interp(target, [D[i - 1], D[i]], [r.t[i - 1], r.t[i]]))
+    return t_hit - t1
+
+
+def stage2_payload_share(r) -> float:
+    """Share [-] of the payload channels in the energy dissipated from the end of stage 1
+    to the end of ``r`` (0 if nothing is dissipated)."""
+    t1 = first_bounce(r)[0] + stage1_end(r)
+    D, P = r.energy["dissipated"], _sum(r, PAYLOAD_KEYS)
+    dD = float(D[-1] - np.interp(t1, r.t, D))
+    if dD <= 1e-9 * r.energy["total"][0]:
+        return 0.0
+    return float(P[-1] - np.interp(t1, r.t, P)) / dD
+
+
+def _in_bounce(r):
+    t_imp, _, t2 = first_bounce(r)
+    return (r.t >= t_imp) & (r.t < t2), t_imp
+
+
+def peak_time(r, body: str = "container", *, whole: bool = False) -> float:
+    """Time [s after impact] of the largest ``|Z''|`` (``body="container"``) or
+    ``|Z'' + z''|`` (``"payload"``) in the first bounce (``whole``: in all of ``r``)."""
+    sel, t_imp = _in_bounce(r)
+    if whole:
+        sel = r.t >= t_imp
+    acc = r.Zddot if body == "container" else r.payload_acceleration
+    return float(r.t[np.argmax(np.where(sel, np.abs(acc), -np.inf))]) - t_imp
+
+
+def kinetic_min_time(r) -> float:
+    """Time [s after impact] of the lowest total kinetic energy in the first bounce."""
+    sel, t_imp = _in_bounce(r)
+    return float(r.t[np.argmin(np.where(sel, r.energy["kinetic"], np.inf))]) - t_imp
+
+
+def potential_max_time(r) -> float:
+    """Time [s after impact] of the highest potential energy (gravity + springs + shell)
+    in the first bounce."""
+    sel, t_imp = _in_bounce(r)
+    E = r.energy
+    pot = E["gravity"] + E["springs"] + E["shell"]
+    return float(r.t[np.argmax(np.where(sel, pot, -np.inf))]) - t_imp
+
+
+def _ms(f, preset, variant, *args):
+    return lambda: _MS * f(run(preset, variant), *args)
+
+
+def _lag(body: str, ref, preset: str, variant: str):
+    return lambda: _MS * (peak_time(run(preset, variant), body) - ref(run(preset, variant)))
+
+
+def _variant_claims(variant: str) -> list[Claim]:
+    eb = "energy-balance"
+    sfx = "" if variant == "consistent" else "-paper"
+    tag = f"preset energy-balance, {variant} variant"
+    bounce = "in the first bounce (impact to second touchdown or 0.5 s)"
+    lag = (f"[ms], {tag}; printed: no lag (tolerance {LAG_TOL:g} ms)")
+    return [
+        Claim(id=f"eb-stage1-end{sfx}", quantity="end of stage 1: last time after impact, in "
+              "the first bounce, at which the ground channels (Stokes + Rayleigh + ground "
+              f"Coulomb) dissipate faster than the payload channels; {tag}",
+              printed=15.0, unit="ms", where="text after Fig. theoryexp3concrete2 "
+              "('in the first 15 ms ... visco-plastic')",
+              compute=_ms(stage1_end, eb, variant), rtol=STAGE_RTOL, chapter=CHAPTER),
+        Claim(id=f"eb-stage1-share{sfx}", quantity="share of the ground channels in the "
+              f"energy dissipated in the first 15 ms after impact; {tag}; 'dominated' read "
+              "as more than half", printed=DOMINANT, unit="%", kind="at least",
+              where="text after Fig. theoryexp3concrete2",
+              compute=lambda: _PCT * ground_share(run(eb, variant)), chapter=CHAPTER),
+        Claim(id=f"eb-stage2-duration{sfx}", quantity="stage-2 duration: from the end of "
+              "stage 1 until 90 % of the energy dissipated from then to 0.5 s is dissipated "
+              f"(0 if nothing is); {tag}", printed=60.0, unit="ms",
+              where="text after Fig. theoryexp3concrete2 ('longer (~60 ms)')",
+              compute=_ms(stage2_duration, eb, variant), rtol=STAGE_RTOL,
+              change="duration read as the e-folding (63 %) time instead of the 90 % time",
+              compute_changed=_ms(stage2_duration, eb, variant, EFOLD_FRACTION),
+              chapter=CHAPTER),
+        Claim(id=f"eb-stage2-share{sfx}", quantity="share of the payload channels ('regular "
+              "friction') in the energy dissipated from the end of stage 1 to 0.5 s; "
+              f"{tag}; 'dominated' read as more than half", printed=DOMINANT, unit="%",
+              kind="at least", where="text after Fig. theoryexp3concrete2",
+              compute=lambda: _PCT * stage2_payload_share(run(eb, variant)), chapter=CHAPTER),
+        Claim(id=f"eb-peak-in-stage1{sfx}", quantity="time after impact of the largest "
+              f"container |Z''| of the whole drop (to 0.5 s); {tag}", printed=15.0,
+              unit="ms", kind="at most", where="text after Fig. theoryexp3concrete2 ('the "
+              "acceleration picks to its maximum value')",
+              compute=lambda: _MS * peak_time(run(eb, variant), whole=True), chapter=CHAPTER),
+        Claim(id=f"eb-Z-peak-at-KE-min{sfx}", quantity="lag t(largest container |Z''|) - "
+              f"t(lowest total kinetic energy), both {bounce} {lag}", printed=0.0,
+              unit="ms", where='text of Fig. "diffgeomfluid1q"',
+              compute=_lag("container", kinetic_min_time, eb, variant), rtol=LAG_TOL,
+              chapter=CHAPTER),
+        Claim(id=f"eb-z-peak-at-KE-min{sfx}", quantity="lag t(largest payload |Z''+z''|) - "
+              f"t(lowest total kinetic energy), both {bounce} {lag}", printed=0.0,
+              unit="ms", where='text of Fig. "diffgeomfluid1q"',
+              compute=_lag("payload", kinetic_min_time, eb, variant), rtol=LAG_TOL,
+              chapter=CHAPTER),
+        Claim(id=f"eb-Z-peak-at-U-max{sfx}", quantity="lag t(largest container |Z''|) - "
+              "t(highest potential energy gravity + springs + shell), both "
+              f"{bounce} {lag}", printed=0.0, unit="ms", where='text of Fig. "diffgeomfluid1q"',
+              compute=_lag("container", potential_max_time, eb, variant), rtol=LAG_TOL,
+              chapter=CHAPTER),
+        Claim(id=f"eb-z-peak-at-U-max{sfx}", quantity="lag t(largest payload |Z''+z''|) - "
+              "t(highest potential energy gravity + springs + shell), both "
+              f"{bounce} {lag}", printed=0.0, unit="ms", where='text of Fig. "diffgeomfluid1q"',
+              compute=_lag("payload", potential_max_time, eb, variant), rtol=LAG_TOL,
+              chapter=CHAPTER),
+    ]
+
+
+def _empty_claims() -> list[Claim]:
+    tag = "empty container of Fig. justsphere (preset empty-concrete; variants agree)"
+    return [
+        Claim(id="eb-empty-stage1-end", quantity=f"end of stage 1 as in eb-stage1-end; {tag}",
+              printed=15.0, unit="ms", where="text after Fig. theoryexp3concrete2",
+              compute=_ms(stage1_end, "empty-concrete", "consistent"), rtol=STAGE_RTOL,
+              chapter=CHAPTER),
+        Claim(id="eb-empty-stage2-duration", quantity="stage-2 duration as in "
+              f"eb-stage2-duration; {tag}", printed=60.0, unit="ms",
+              where="text after Fig. theoryexp3concrete2",
+              compute=_ms(stage2_duration, "empty-concrete", "consistent"), rtol=STAGE_RTOL,
+              change="duration read as the e-folding (63 %) time instead of the 90 % time",
+              compute_changed=_ms(stage2_duration, "empty-concrete", "consistent",
+                                  EFOLD_FRACTION), chapter=CHAPTER),
+    ]
+
+
+def claims() -> list[Claim]:
+    """The chapter's claims: the energy-balance example in both variants, then the empty
+    container of Fig. "justsphere".
+
+    Examples
+    --------
+    >>> cs = claims()
+    >>> cs[0].id, cs[0].printed, cs[0].unit, len(cs)
+    ('eb-stage1-end', 15.0, 'ms', 20)
+    """
+    return _variant_claims("consistent") + _variant_claims("paper") + _empty_claims()

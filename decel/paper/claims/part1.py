@@ -1,0 +1,188 @@
+"""The paper's numeric claims, each with the function that recomputes it.
+
+Part I (the container and the payload) and the first claims of part II. Every ``compute``
+uses the paper's printed inputs (:data:`decel.paper.presets.PRINTED_SHELL`, the presets) and
+the package's tested functions; the ``change`` of a claim is one named alteration.
+The statuses come from :meth:`decel.paper.ledger.Claim.evaluate`.
+"""
+
+from __future__ import annotations
+
+import math
+from functools import cache
+
+import numpy as np
+
+from decel.constants import G
+from decel.contact import (
+    critical_deflection,
+    crossover_deflection,
+    force,
+    force_coefficients,
+    impact_time,
+)
+from decel.exact import period
+from decel.paper.ledger import Claim
+from decel.paper.presets import PRINTED_SHELL as S
+from decel.paper.presets import PresetMap
+from decel.shell import dimensionless_table, mode_table
+from decel.solvers.drop import simulate
+
+__all__ = ["claims", "TABLE_EEE", "TABLE_EEE_MODES", "shell_table", "shell_table_changed"]
+
+#: Table "tab:eee" as printed [Hz]; rows: the three branches, columns: i = 1..5 ("-" -> 0)
+TABLE_EEE = np.array([
+    [0.0, 22.1, 26.3, 28.1, 29.2],
+    [65.3, 89.4, 118.0, 150.0, 181.0],
+    [2930.0, 2940.0, 2940.0, 2950.0, 2960.0],
+])
+TABLE_EEE_MODES = (1, 2, 3, 4, 5)  # mode index n of each column (i = n) [-]
+_DIAMETER = 0.24  # polar diameter 2 R_par [m], the length the table seems to use
+_TABLE_RTOL = 0.05  # agreement asked of a table cell under the named change [-]
+_M_PINGPONG = 4.0  # container mass of the Fig. "pingpongmodel" example [kg]
+_C_SOUND = 2745.0  # measured speed of sound in the wall [m/s]
+_V_TAU = 2.0  # impact speed of the impact-time example [m/s]
+_E_MAX = 0.02  # largest deflection seen on concrete, "does not exceed 20 mm" [m]
+_E_FORCE = 0.008  # deflection of the 465 N / 33.2 ms statements [m]
+
+
+def _contact():
+
+    a, b, c = force_coefficients(E=S["E"], h=S["h"], R=S["R"], nu=S["nu"])
+    return a, b, c, critical_deflection(h=S["h"], nu=S["nu"])
+
+
+@cache
+def shell_table() -> np.ndarray:
+    """Table "tab:eee" recomputed from the printed inputs, shear theory [Hz] (branch x n)."""
+    return mode_table(TABLE_EEE_MODES, E=S["E"], rho=S["rho"], nu=S["nu"], R=S["R"], h=S["h"],
+                      theory="shear")
+
+
+@cache
+def shell_table_changed() -> tuple[np.ndarray, float]:
+    """Table "tab:eee" under the named change, and the fitted prefactor [Hz].
+    The change: the thickness parameter uses the diameter, ``h^2 / (12 D^2)`` with
+    ``D = 0.24`` m, and the prefactor ``c_p / (2 pi R)`` is replaced by ONE constant fitted by
+    least squares (relative) to all non-zero printed cells: an openly fitted scale that no
+    printed input explains.
+    """
+    omega = dimensionless_table(TABLE_EEE_MODES, nu=S["nu"], thickness=S["h"] ** 2 / (
+        12.0 * _DIAMETER**2), theory="shear")
+    mask = TABLE_EEE > 0.0
+    r = omega[mask] / TABLE_EEE[mask]
+    scale = float(np.sum(r) / np.sum(r * r))
+    return scale * omega, scale
+
+
+def _table_claims() -> list[Claim]:
+    out = []
+    names = ("flexural", "membrane", "thickness-shear")
+    for row, name in enumerate(names):
+        for col, n in enumerate(TABLE_EEE_MODES):
+            printed = float(TABLE_EEE[row, col])
+            out.append(Claim(
+                id=f"tab-eee-{name}-{n}",
+                quantity=f"{name} branch frequency of mode i = {n} (0 = the printed '-')",
+                printed=printed, unit="Hz", where='Table "tab:eee"',
+                compute=lambda r=row, c=col: shell_table()[r, c],
+                rtol=_TABLE_RTOL,
+                change="thickness parameter with D = 0.24 m and one fitted prefactor",
+                compute_changed=lambda r=row, c=col: shell_table_changed()[0][r, c],
+                chapter="shell-modes",
+            ))
+    return out
+
+
+def _period_range(row: int, which: str, table) -> float:
+    f = table()[row, 1:] if row == 0 else table()[row]
+    periods = 1e3 / f  # [ms]
+    return float(periods.min() if which == "min" else periods.max())
+
+
+def _container_claims() -> list[Claim]:
+
+    a, b, c, e_c = _contact()
+    changed = lambda: shell_table_changed()[0]  # noqa: E731
+    out = [
+        *[Claim(id=f"{branch}-period-{which}",
+                quantity=f"{'shortest' if which == 'min' else 'longest'} {branch} period "
+                         f"(modes {modes})",
+                printed=printed, unit="ms", where="text after Table tab:eee",
+                compute=lambda r=row, w=which: _period_range(r, w, shell_table), rtol=0.05,
+                change="the Table tab:eee change",
+                compute_changed=lambda r=row, w=which: _period_range(r, w, changed),
+                chapter="shell-modes")
+          for branch, row, modes, which, printed in (
+              ("flexural", 0, "2-5", "min", 35.0), ("flexural", 0, "2-5", "max", 45.0),
+              ("membrane", 1, "1-5", "min", 5.5), ("membrane", 1, "1-5", "max", 15.0))],
+        Claim(id="e-c", quantity="critical deflection e_c of the phase change", printed=17.6,
+              unit="mm", where='text of Fig. "pingpongmodel"',
+              compute=lambda: 1e3 * e_c, rtol=0.005, change="h = 5.0 mm instead of 4.78 mm",
+              compute_changed=lambda: 1e3 * critical_deflection(h=5.0e-3, nu=S["nu"]),
+              chapter="contact"),
+        Claim(id="crossover", quantity="deflection where b e^2 overtakes a sqrt(e) in F_I",
+              printed=5.0, unit="mm", where='text of Fig. "pingpongmodel" ("~ 0.005 m")',
+              compute=lambda: 1e3 * crossover_deflection(a=a, b=b), rtol=0.1,
+              chapter="contact"),
+        Claim(id="e-c-not-reached", quantity="e_c exceeds the 20 mm largest deflection "
+              "('proves that e_c is not reached')", printed=20.0, unit="mm", kind="at least",
+              where='text of Fig. "pingpongmodel"', compute=lambda: 1e3 * e_c,
+              chapter="contact"),
+        Claim(id="force-8mm", quantity="contact force at e = 8 mm", printed=465.0, unit="N",
+              where='text of Fig. "pingpongmodel"',
+              compute=lambda: float(force(_E_FORCE, a=a, b=b, c=c, e_c=e_c)), rtol=0.05,
+              chapter="contact"),
+        Claim(id="period-8mm", quantity="oscillation period of the 4 kg container at 8 mm",
+              printed=33.2, unit="ms", where='text of Fig. "pingpongmodel"',
+              compute=lambda: 1e3 * period(_E_FORCE, a=a, b=b, c=c, e_c=e_c, m=_M_PINGPONG),
+              rtol=0.01, chapter="contact"),
+        Claim(id="period-8mm-mode45", quantity="33.2 ms 'is exactly the 4th-5th mode': period "
+              "of the 5th flexural mode of the printed table", printed=33.2, unit="ms",
+              where='text of Fig. "pingpongmodel"',
+              compute=lambda: 1e3 / TABLE_EEE[0, 4], rtol=0.01, chapter="contact"),
+        Claim(id="impact-time", quantity="impact time tau at V0 = 2 m/s, c = 2745 m/s",
+              printed=62.0, unit="ms", where='Eq. "impacttime"',
+              compute=lambda: 1e3 * impact_time(V0=_V_TAU, c=_C_SOUND, R=S["R"], h=S["h"]),
+              rtol=0.05, chapter="contact"),
+        Claim(id="sound-speed", quantity="speed of sound sqrt(E/rho) of the printed material",
+              printed=_C_SOUND, unit="m/s", where='text of Eq. "impacttime"',
+              compute=lambda: math.sqrt(S["E"] / S["rho"]), rtol=0.05, chapter="contact"),
+        Claim(id="energy-H1", quantity="initial mechanical energy M g H, H = 1 m",
+              printed=39.24, unit="J", where='text of Fig. "pingpongmodel"',
+              compute=lambda: _M_PINGPONG * G * 1.0, rtol=0.001, chapter="contact"),
+        Claim(id="energy-H1.5", quantity="initial mechanical energy M g H, H = 1.5 m",
+              printed=58.86, unit="J", where='text of Fig. "pingpongmodel"',
+              compute=lambda: _M_PINGPONG * G * 1.5, rtol=0.001, chapter="contact"),
+        Claim(id="loss-H1", quantity="energy lost to ground friction, H = 1 m", printed=35.0,
+              unit="%", where='text of Fig. "pingpongmodel"', compute=None,
+              missing="the friction coefficient mu of W(e) is not printed", chapter="contact"),
+        Claim(id="loss-H1.5", quantity="energy lost to ground friction, H = 1.5 m, with mu "
+              "from the 35 % claim and the same 20 mm deflection", printed=42.0, unit="%",
+              where='text of Fig. "pingpongmodel"',
+              compute=lambda: 35.0 * (_M_PINGPONG * G * 1.0) / (_M_PINGPONG * G * 1.5),
+              rtol=0.05, chapter="contact"),
+    ]
+    return out
+
+
+def _impact_claims() -> list[Claim]:
+
+    def peak_g(variant: str) -> float:
+        p = PresetMap()["concrete-2m"]
+        return simulate(p, t_end=0.3, variant=variant).peak_container_acceleration / G
+
+    return [
+        Claim(id="concrete-peak-container", quantity="peak container acceleration, 2 m drop "
+              "on concrete, fitted set, consistent variant", printed=600.0, unit="g",
+              where='text of Fig. "theoryexp3concrete2" ("about 600 g")',
+              compute=lambda: peak_g("consistent"), rtol=0.1, chapter="concrete"),
+        Claim(id="concrete-peak-container-paper", quantity="the same, paper variant",
+              printed=600.0, unit="g", where='text of Fig. "theoryexp3concrete2"',
+              compute=lambda: peak_g("paper"), rtol=0.1, chapter="concrete"),
+    ]
+
+
+def claims() -> list[Claim]:
+    """The claims of part I (and the first of part II), in the order of the paper."""
+    return _table_claims() + _container_claims() + _impact_claims()

@@ -1,0 +1,99 @@
+"""Claims of the chapter "Phase locking" (book/phase_locking.ipynb), Fig. "diffgeomfluid342534".
+
+Three statements of the paper, judged on each of the four contour panels
+(:data:`decel.paper.presets.CONTOUR_PANELS`) over the k grid of :func:`decel.paper.contours.panel_k`
+(200 values over ``CONTOUR_K_RANGE``, 250 ... 5000 N/m, not printed), in both model
+variants, each started as printed (``z(0) = z_eq``):
+
+- "the center lines of the contour levels always coincide in the first oscillation": the
+  largest ``|t_p - t_c|`` [ms] over the k grid (:mod:`decel.analysis.locking`, the ridge offset),
+  printed 0. The tolerance, ``RIDGE_TOL_MS`` = 1.5 ms, is 1 % of the time axis
+  (``CONTOUR_T_END`` = 0.15 s): about what a reader can tell apart on the printed contour
+  plot; it is also six times the sample spacing of the series (0.25 ms), well above the
+  error of the refined ridges.
+- "almost always in opposition of phase" (text) / "always in opposition of phase" (the
+  conclusions): the largest zero-lag correlation of ``Z''`` and ``Z'' + z''`` over the
+  payload's first oscillation, at most 0: the weakest reading of "opposition" (perfect
+  opposition is -1).
+- "guarantees in any situation ... the minimal acceleration of the payload, hence its
+  protection": the largest ratio ``max |Z'' + z''| / max |Z''|`` over the run and the k grid,
+  at most 1: the weakest reading (the payload is never accelerated more than its container).
+
+Every claim starts the payload as printed, ``z(0) = z_eq``; "over k" is the 200-value grid.
+The sweeps are :func:`decel.paper.contours.panel_sweep` (cached), eight batched calls in all.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from decel.paper.contours import panel_locking, panel_sweep
+from decel.paper.ledger import Claim
+from decel.paper.presets import CONTOUR_PANELS
+
+__all__ = ["claims", "CHAPTER", "RIDGE_TOL_MS", "PANEL_TAGS", "VARIANT_TAGS"]
+
+CHAPTER = "phase_locking"
+RIDGE_TOL_MS = 1.5  # 1 % of the 0.15 s time axis: what the printed plot resolves [ms]
+_MS = 1e3  # seconds -> milliseconds [ms/s]
+#: short tags of the four panels (clockwise from top left) used in the claim ids
+PANEL_TAGS = {"contour-eps3500-H1": "3500-H1", "contour-eps3500-H10": "3500-H10",
+              "contour-eps6000-H10-damped": "6000-H10d", "contour-eps6000-H1-damped": "6000-H1d"}
+VARIANT_TAGS = {"consistent": "cons", "paper": "paper"}
+_WHERE = 'Fig. "diffgeomfluid342534"'
+
+
+def _ridge(name: str, variant: str):
+    def compute() -> float:
+
+        return float(np.max(np.abs(panel_locking(name, variant=variant)["ridge_offset"])) * _MS)
+
+    return compute
+
+
+def _opposition(name: str, variant: str):
+    def compute() -> float:
+
+        return float(np.max(panel_locking(name, variant=variant)["acceleration_correlation"]))
+
+    return compute
+
+
+def _protection(name: str, variant: str):
+    def compute() -> float:
+
+        s = panel_sweep(name, variant=variant)
+        return float(np.max(s.peak_payload_acceleration / s.peak_container_acceleration))
+
+    return compute
+
+
+def claims() -> list[Claim]:
+    """Three claims per panel and variant (24), in the order ridge, opposition, protection.
+    Examples
+    --------
+    >>> cs = claims()
+    >>> len(cs), cs[0].id, cs[0].printed, cs[0].rtol
+    (24, 'lock-ridge-3500-H1-cons', 0.0, 1.5)
+    """
+    out = []
+    for variant, vtag in VARIANT_TAGS.items():
+        for name in CONTOUR_PANELS:
+            tag = PANEL_TAGS[name]
+            case = f"{name}, {variant}"
+            out.append(Claim(
+                id=f"lock-ridge-{tag}-{vtag}",
+                quantity=f"largest ridge offset |t_p - t_c| over k, {case}",
+                printed=0.0, unit="ms", where=_WHERE, compute=_ridge(name, variant),
+                rtol=RIDGE_TOL_MS, chapter=CHAPTER))
+            out.append(Claim(
+                id=f"lock-anti-{tag}-{vtag}",
+                quantity=f"largest corr(Z'', Z''+z'') over k, first oscillation, {case}",
+                printed=0.0, unit="-", where=_WHERE + "; Conclusions", kind="at most",
+                compute=_opposition(name, variant), chapter=CHAPTER))
+            out.append(Claim(
+                id=f"lock-protect-{tag}-{vtag}",
+                quantity=f"largest max|Z''+z''| / max|Z''| over k, {case}",
+                printed=1.0, unit="-", where=_WHERE, kind="at most",
+                compute=_protection(name, variant), chapter=CHAPTER))
+    return out

@@ -1,0 +1,89 @@
+"""The contour panels of Fig. "diffgeomfluid342534": k sweeps of four presets, cached.
+
+:func:`panel_sweep` runs (and caches per process) the k sweep of one panel, on the axes
+:func:`panel_k` [N/m] and :func:`panel_times` [s]; :func:`panel_locking` applies the phase
+measures of :mod:`decel.analysis.locking` to it.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import numpy as np
+
+from decel import _validate as v
+from decel.analysis.locking import sweep_locking
+from decel.model import VARIANTS
+from decel.paper.presets import CONTOUR_K_RANGE, CONTOUR_PANELS, CONTOUR_T_END, PRESETS
+from decel.solvers import sweep
+
+__all__ = ["panel_sweep", "panel_locking", "panel_k", "panel_times", "N_K", "DT_EVAL",
+           "PANEL_STARTS", "PANEL_WORKERS"]
+
+N_K = 200  # spring stiffness values per contour panel [-]
+DT_EVAL = 2.5e-4  # spacing of the sampled series of a contour panel [s]
+#: processes of a panel sweep: at 200 drops one is faster than two (measured: forking and
+#: sending the series back cost more than the second core saves)
+PANEL_WORKERS = 1
+PANEL_STARTS = ("equilibrium", "unloaded")  # payload starts offered by panel_sweep
+
+
+def panel_k() -> np.ndarray:
+    """The k axis [N/m] of a contour panel: ``N_K`` values over ``CONTOUR_K_RANGE``."""
+
+    return np.linspace(*CONTOUR_K_RANGE, N_K)
+
+
+def panel_times() -> np.ndarray:
+    """The time axis [s] of a contour panel: 0 to ``CONTOUR_T_END`` every ``DT_EVAL``."""
+
+    n = int(round(CONTOUR_T_END / DT_EVAL))
+    return np.linspace(0.0, n * DT_EVAL, n + 1)
+
+
+def panel_sweep(name: str, *, variant: str, payload_start: str = "equilibrium"):
+    """The k sweep of one panel of Fig. "diffgeomfluid342534" (cached per process).
+
+    Parameters
+    ----------
+    name : one of :data:`decel.paper.presets.CONTOUR_PANELS` (a preset name).
+    variant : ``"paper"`` or ``"consistent"``.
+    payload_start : ``"equilibrium"`` (the paper's ``z(0) = z_eq``) or ``"unloaded"``.
+
+    Returns
+    -------
+    SweepResult over ``{"k": panel_k()}``, ``t_end = CONTOUR_T_END``, series at
+    :func:`panel_times`; one batched call on ``PANEL_WORKERS`` processes.
+    """
+
+    v.choice("name", name, CONTOUR_PANELS)
+    v.choice("variant", variant, VARIANTS)
+    v.choice("payload_start", payload_start, PANEL_STARTS)
+    return _panel_sweep(name, variant, payload_start)
+
+
+@cache
+def _panel_sweep(name: str, variant: str, payload_start: str):
+
+    base = PRESETS[name].replace(payload_start=payload_start)
+    return sweep(base, over={"k": panel_k()}, t_end=CONTOUR_T_END, variant=variant,
+                 t_eval=panel_times(), workers=PANEL_WORKERS)
+
+
+def panel_locking(name: str, *, variant: str, payload_start: str = "equilibrium"
+                  ) -> dict[str, np.ndarray]:
+    """:func:`sweep_locking` of :func:`panel_sweep` (cached per process).
+
+    Examples
+    --------
+    >>> m = panel_locking("contour-eps3500-H1", variant="paper")
+    >>> m["ridge_offset"].shape, float(abs(m["ridge_offset"]).max())
+    ((200,), 0.0)
+    """
+    panel_sweep(name, variant=variant, payload_start=payload_start)  # validates, runs once
+    return _panel_locking(name, variant, payload_start)
+
+
+@cache
+def _panel_locking(name: str, variant: str, payload_start: str) -> dict[str, np.ndarray]:
+    return sweep_locking(_panel_sweep(name, variant, payload_start))

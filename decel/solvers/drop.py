@@ -1,0 +1,231 @@
+"""Event-driven simulation of one drop: :func:`simulate` and its :class:`DropResult`.
+
+The model (:mod:`decel.model.equations`) is smooth between events; this driver integrates one smooth
+segment at a time (:func:`decel.solvers.stepper.integrate_segment`), stops exactly at the event,
+switches the discrete :class:`~decel.model.equations.Mode` and restarts, by the event table of
+:mod:`decel.model.events`. So no step straddles a kink of the right-hand side and the Coulomb terms
+never chatter.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+
+from decel import _validate as v
+from decel.model.energy import budget
+from decel.model.equations import N_STATE, VARIANTS, Mode, forces, rhs
+from decel.model.events import Switcher
+from decel.model.params import DropParams
+from decel.model.synchrony import synchronism
+from decel.solvers.peaks import refine_peak
+from decel.solvers.stepper import SolverError, integrate_segment
+from decel.springs import equilibrium
+
+__all__ = ["simulate", "DropResult", "Segment", "Event", "SolverError", "initial_state"]
+
+_MAX_SEGMENTS = 100_000  # safety limit on the number of smooth segments [-]
+_MAX_ZERO_SEGMENTS = 50  # consecutive zero-length segments tolerated before a Zeno error [-]
+_S_TIME = 0.01  # time scale of the synchronism integral's absolute tolerance [s]
+_TOUCH_TIME = 0.1  # first step of a contact segment starting at e = 0 is rtol * this [s]
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A smooth stretch of the motion: times [s] and the mode that held."""
+
+    t0: float
+    t1: float
+    mode: Mode
+
+
+@dataclass(frozen=True)
+class Event:
+    """A mode switch at time ``t`` [s]; ``kind`` is one of the table in the module docstring."""
+
+    t: float
+    kind: str
+
+
+@dataclass(frozen=True)
+class DropResult:
+    """Immutable result of :func:`simulate` (SI units).
+
+    Arrays share one time axis ``t`` [s] (non-decreasing; a time repeats at each event, with
+    the accelerations before and after it). ``Z`` [m] container height, ``z`` [m] payload
+    position relative to the container, ``Zdot``, ``zdot`` [m/s], ``Zddot`` [m/s^2]
+    container acceleration, ``zddot`` [m/s^2] relative payload acceleration,
+    ``payload_acceleration`` = ``Zddot + zddot`` [m/s^2] absolute, ``contact_force`` [N]
+    elastic force of the ground, ``phase`` (0 airborne, 1 or 2 shell phase in contact),
+    ``energy``: mapping of named arrays [J] (see :mod:`decel.model.energy`).
+    ``peak_container_acceleration`` and ``peak_payload_acceleration`` [m/s^2]: the largest
+    ``|Zddot|`` and ``|Zddot + zddot|``, refined between the steps around the largest sample
+    (:func:`_refine_peak`), so they do not depend on where the steps fell.
+    ``synchronism`` [m^2/s]: the paper's ``int_0^T Z' z' dt`` over one payload oscillation,
+    ``synchronism_time`` [s] its ``T`` (:mod:`decel.model.synchrony`); None if the payload had not
+    completed an oscillation by ``t_end``.
+    """
+
+    t: np.ndarray
+    Z: np.ndarray
+    z: np.ndarray
+    Zdot: np.ndarray
+    zdot: np.ndarray
+    Zddot: np.ndarray
+    zddot: np.ndarray
+    payload_acceleration: np.ndarray
+    contact_force: np.ndarray
+    phase: np.ndarray
+    energy: MappingProxyType
+    segments: tuple[Segment, ...]
+    events: tuple[Event, ...]
+    peak_container_acceleration: float
+    peak_payload_acceleration: float
+    synchronism: float | None
+    synchronism_time: float | None
+    params: DropParams
+    variant: str
+    status: str
+    nfev: int
+    nsteps: int
+
+
+def initial_state(p: DropParams) -> list[float]:
+    """State vector at t = 0: ``Z = L0 + gap``, ``Zd = -V0``, ``z = z_eq`` or 0, ``zd = 0``."""
+    z0 = 0.0
+    if p.payload and p.payload_start == "equilibrium":
+        z0 = equilibrium(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)
+    return [p.L0 + p.gap, -p.V0, z0, 0.0] + [0.0] * (N_STATE - 4)
+
+
+def simulate(
+    params: DropParams,
+    *,
+    t_end: float,
+    variant: str = "consistent",
+    rtol: float = 1e-8,
+    atol: float | None = None,
+    max_step: float = math.inf,
+) -> DropResult:
+    """Simulate one drop from t = 0 (impact, or ``gap`` above it) to ``t_end``.
+
+    Parameters
+    ----------
+    params : the drop (:class:`decel.model.params.DropParams`).
+    t_end : simulated time [s], > 0.
+    variant : ``"consistent"`` (default) or ``"paper"`` (:mod:`decel.model.equations`).
+    rtol : relative tolerance [-], in (0, 0.1).
+    atol : absolute tolerance, scaled per component: ``atol * (L0, V0, l1, V0, E0, ...)``
+        with ``E0`` the initial kinetic energy; default ``rtol``.
+    max_step : largest step [s].
+
+    Returns
+    -------
+    DropResult
+
+    Raises
+    ------
+    ValueError : bad arguments. SolverError : the integration failed (message gives t).
+
+    Examples
+    --------
+    >>> r = simulate(DropParams(), t_end=0.05)
+    >>> r.status, bool(abs(r.energy["residual"]).max() < 1e-5 * r.energy["total"][0])
+    ('success', True)
+    """
+    if not isinstance(params, DropParams):
+        raise ValueError(f"params = {params!r}: must be a decel.DropParams")
+    t_end = v.positive("t_end", t_end, "s")
+    v.choice("variant", variant, VARIANTS)
+    rtol = v.in_range("rtol", rtol, 0.0, 0.1, "-")
+    atol_rel = rtol if atol is None else v.positive("atol", atol, "-")
+    max_step = v.positive("max_step", max_step, "s") if max_step != math.inf else math.inf
+    p = params
+    y = initial_state(p)
+    e_scale = 0.5 * (p.M + p.m) * p.V0**2
+    scale = [p.L0, p.V0, p.l1, p.V0] + [e_scale] * 7 + [p.V0 * p.V0 * _S_TIME]
+    atol_v = [atol_rel * s for s in scale]
+    sw = Switcher(p, variant)
+    contact = p.gap == 0.0
+    mode = Mode(contact, 1, -1, 1)
+    mode = mode._replace(sz=sw.payload_turn(y, mode))
+
+    # A contact segment starting at e = 0 has a sqrt(t) kink in its acceleration: the error
+    # estimate of a normal first step misses it by orders of magnitude, so such a segment
+    # starts with a step of rtol * 0.1 s (steps then grow up to 10x each; measured in
+    # tests/test_drop.py: the energy drift falls from ~450 rtol to ~25 rtol).
+    h_touch = rtol * _TOUCH_TIME
+    t, h = 0.0, (h_touch if contact else None)
+    ts: list[float] = []
+    ys: list[list[float]] = []
+    seg_of: list[int] = []
+    segments: list[Segment] = []
+    events: list[Event] = []
+    nfev = nsteps = zero_run = 0
+    while True:
+        if len(segments) >= _MAX_SEGMENTS:
+            raise SolverError(f"t = {t:.9g} s: more than {_MAX_SEGMENTS} segments")
+        named = sw.guards(mode)
+        seg = integrate_segment(
+            lambda tt, yy, mode=mode: rhs(tt, yy, p, mode, variant), t, y, t_end, rtol=rtol,
+            atol=atol_v, guards=[g for _, g in named], h0=h, max_step=max_step,
+        )
+        nfev += seg.nfev
+        nsteps += seg.nsteps
+        ts.extend(seg.ts)
+        ys.extend(seg.ys)
+        seg_of.extend([len(segments)] * len(seg.ts))
+        t_new = seg.ts[-1]
+        segments.append(Segment(t, t_new, mode))
+        zero_run = zero_run + 1 if t_new == t else 0
+        if zero_run > _MAX_ZERO_SEGMENTS:
+            raise SolverError(f"t = {t:.9g} s: events accumulate without time advancing (Zeno)")
+        if seg.fired is None:
+            break
+        kind = named[seg.fired][0]
+        y = list(seg.ys[-1])
+        mode = sw.switch(kind, y, mode)
+        if mode is None:
+            raise SolverError(
+                f"t = {t_new:.9g} s: the deflection reached L0 = {p.L0} m (container centre at "
+                "the ground); the contact model does not apply"
+            )
+        events.append(Event(t_new, kind))
+        t, h = t_new, seg.h
+        if kind == "touch":
+            h = min(h, h_touch)
+    return _assemble(p, variant, ts, ys, seg_of, segments, events, nfev, nsteps)
+
+
+def _assemble(p, variant, ts, ys, seg_of, segments, events, nfev, nsteps) -> DropResult:
+    Y = np.array(ys, dtype=float).T
+    n = Y.shape[1]
+    Zdd, zdd, fc, ph = (np.empty(n) for _ in range(4))
+    for i in range(n):
+        mode = segments[seg_of[i]].mode
+        fr = forces(ys[i], p, mode, variant)
+        Zdd[i], zdd[i], fc[i] = fr.Zdd, fr.zdd, fr.elastic
+        ph[i] = mode.phase if mode.contact else 0
+    energy = budget(Y, p, variant)
+    for arr in (*energy.values(), Y):
+        arr.setflags(write=False)
+    phase = ph.astype(int)
+    t = np.array(ts)
+    for arr in (Zdd, zdd, fc, phase, t):
+        arr.setflags(write=False)
+    acc = Zdd + zdd
+    acc.setflags(write=False)
+    peak_Z = refine_peak(p, variant, ts, seg_of, ys, segments, Zdd, payload=False)
+    peak_z = refine_peak(p, variant, ts, seg_of, ys, segments, acc, payload=True)
+    sync_T, sync = synchronism(ts, Y[3], Y[11], Y[2])
+    return DropResult(
+        t=t, Z=Y[0], z=Y[2], Zdot=Y[1], zdot=Y[3], Zddot=Zdd, zddot=zdd,
+        payload_acceleration=acc, contact_force=fc, phase=phase,
+        energy=MappingProxyType(energy), segments=tuple(segments), events=tuple(events),
+        peak_container_acceleration=peak_Z, peak_payload_acceleration=peak_z,
+        synchronism=sync, synchronism_time=sync_T, params=p,
+        variant=variant, status="success", nfev=nfev, nsteps=nsteps,
+    )

@@ -1,0 +1,240 @@
+"""An explicit Dormand-Prince 5(4) integrator for one smooth segment, with guard events.
+
+The coupled model is smooth only between events (contact on/off, shell phase change,
+Coulomb stick/slip). :func:`integrate_segment` integrates ``y' = fun(t, y)`` from ``t0``
+until ``t_end`` or until one of the *guards* ``g_i(y)`` -- functions that stay positive while
+the segment's mode is valid -- crosses zero from above (direction -1, terminal). The event
+time is found on the method's 4th-order dense output and the state there is then reached by
+a true Runge-Kutta step, so no step ever straddles a kink.
+
+It is the same method, error norm and step-size control as ``scipy.integrate.RK45``
+(Dormand & Prince 1980; Hairer, Norsett & Wanner, *Solving ODEs I*, II.4-5), written on
+plain Python floats because the model has only a handful of components: per step this costs
+a fraction of ``solve_ivp``'s array overhead. ``tests/test_integrate.py`` checks it against
+``solve_ivp`` and closed forms.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from scipy.optimize import brentq
+
+__all__ = ["SegmentResult", "integrate_segment", "SolverError", "dp_step", "dp_dense", "DP_A",
+           "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR", "MAX_FACTOR", "ORDER_EXP",
+           "LAST_STEP_SLACK"]
+
+# Dormand-Prince 5(4) tableau (identical to scipy.integrate.RK45)
+DP_C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0)
+DP_A = (
+    (),
+    (1 / 5,),
+    (3 / 40, 9 / 40),
+    (44 / 45, -56 / 15, 32 / 9),
+    (19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729),
+    (9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656),
+)
+DP_B = (35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84)
+DP_E = (-71 / 57600, 0.0, 71 / 16695, -71 / 1920, 17253 / 339200, -22 / 525, 1 / 40)
+# dense output: y(t + s h) = y + h sum_j K_j sum_k P[j][k] s^(k+1)
+DP_P = (
+    (1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432),
+    (0.0, 0.0, 0.0, 0.0),
+    (0.0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799),
+    (0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072),
+    (0.0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632),
+    (0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844),
+    (0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423),
+)
+SAFETY = 0.9  # step-size safety factor [-]
+MIN_FACTOR = 0.2  # smallest step-size ratio after a rejected step [-]
+MAX_FACTOR = 10.0  # largest step-size ratio after an accepted step [-]
+ORDER_EXP = -1.0 / 5.0  # exponent of the error in the step-size update (order 4 + 1)
+LAST_STEP_SLACK = 1e-6  # a step this close (relative) to the end is stretched to it [-]
+
+
+class SolverError(RuntimeError):
+    """The integration could not continue; the message says at which time and why."""
+
+
+@dataclass(frozen=True)
+class SegmentResult:
+    """Output of one segment: accepted step points, end state and which guard fired."""
+
+    ts: list[float]  # accepted times [s], ts[0] = t0
+    ys: list[list[float]]  # states at ts
+    fired: int | None  # index of the guard that ended the segment, None if t_end reached
+    h: float  # last step size tried [s] (a good first step for the next segment)
+    nfev: int  # right-hand-side evaluations
+    nsteps: int  # accepted steps
+
+
+def dp_step(fun, t, y, f0, h):
+    """One Dormand-Prince step: returns (y_new, f_new, err, K).
+
+    The stage sums are unrolled over ``zip`` (the readable form is
+    ``y + h * sum_q A[s][q] K[q]``) because this loop is the integrator's hot path.
+    """
+    (a10,), (a20, a21), (a30, a31, a32), (a40, a41, a42, a43), (
+        a50, a51, a52, a53, a54) = DP_A[1:]
+    b0, _, b2, b3, b4, b5 = DP_B
+    e0, _, e2, e3, e4, e5, e6 = DP_E
+    c = DP_C
+    k0 = f0
+    k1 = fun(t + c[1] * h, [yj + h * a10 * q0 for yj, q0 in zip(y, k0)])
+    k2 = fun(t + c[2] * h, [yj + h * (a20 * q0 + a21 * q1) for yj, q0, q1 in zip(y, k0, k1)])
+    k3 = fun(t + c[3] * h, [yj + h * (a30 * q0 + a31 * q1 + a32 * q2)
+                            for yj, q0, q1, q2 in zip(y, k0, k1, k2)])
+    k4 = fun(t + c[4] * h, [yj + h * (a40 * q0 + a41 * q1 + a42 * q2 + a43 * q3)
+                            for yj, q0, q1, q2, q3 in zip(y, k0, k1, k2, k3)])
+    k5 = fun(t + h, [yj + h * (a50 * q0 + a51 * q1 + a52 * q2 + a53 * q3 + a54 * q4)
+                     for yj, q0, q1, q2, q3, q4 in zip(y, k0, k1, k2, k3, k4)])
+    y_new = [yj + h * (b0 * q0 + b2 * q2 + b3 * q3 + b4 * q4 + b5 * q5)
+             for yj, q0, q2, q3, q4, q5 in zip(y, k0, k2, k3, k4, k5)]
+    k6 = fun(t + h, y_new)
+    err = [h * (e0 * q0 + e2 * q2 + e3 * q3 + e4 * q4 + e5 * q5 + e6 * q6)
+           for q0, q2, q3, q4, q5, q6 in zip(k0, k2, k3, k4, k5, k6)]
+    return y_new, k6, err, (k0, k1, k2, k3, k4, k5, k6)
+
+
+def dp_dense(y, K, h, s):
+    """Dense-output state at fraction ``s`` in [0, 1] of a step of size ``h`` from ``y``."""
+    w0, _, w2, w3, w4, w5, w6 = (
+        s * (P[0] + s * (P[1] + s * (P[2] + s * P[3]))) for P in DP_P
+    )
+    k0, _, k2, k3, k4, k5, k6 = K
+    return [yj + h * (w0 * q0 + w2 * q2 + w3 * q3 + w4 * q4 + w5 * q5 + w6 * q6)
+            for yj, q0, q2, q3, q4, q5, q6 in zip(y, k0, k2, k3, k4, k5, k6)]
+
+
+def integrate_segment(
+    fun: Callable[[float, Sequence[float]], list[float]],
+    t0: float,
+    y0: Sequence[float],
+    t_end: float,
+    *,
+    rtol: float,
+    atol: Sequence[float],
+    guards: Sequence[Callable[[Sequence[float]], float]] = (),
+    h0: float | None = None,
+    max_step: float = math.inf,
+    max_steps: int = 1_000_000,
+) -> SegmentResult:
+    """Integrate ``y' = fun(t, y)`` from ``t0`` to ``t_end`` or to the first guard crossing.
+
+    Parameters
+    ----------
+    fun : right-hand side, returns a list of floats.
+    t0, t_end : start and end times [s], ``t_end > t0``.
+    y0 : initial state.
+    rtol : relative tolerance [-]; atol : absolute tolerance per component (state units).
+    guards : functions of the state, positive while the segment is valid. A guard that is
+        not positive at ``t0`` is armed only once it has become positive.
+    h0 : first step [s]; chosen from the initial derivative when None.
+    max_step : largest step [s]; max_steps : limit on accepted steps.
+
+    Returns
+    -------
+    SegmentResult; the last entry of ``ys`` is the state at the segment's end.
+
+    Examples
+    --------
+    >>> r = integrate_segment(lambda t, y: [y[1], -y[0]], 0.0, [1.0, 0.0], 10.0,
+    ...                       rtol=1e-10, atol=[1e-12, 1e-12], guards=[lambda y: y[0]])
+    >>> round(r.ts[-1], 9), r.fired    # first zero of cos(t) is pi/2
+    (1.570796327, 0)
+    """
+    n = len(y0)
+    y = [float(x) for x in y0]
+    t = float(t0)
+    f = fun(t, y)
+    nfev = 1
+    if len(f) != n or len(atol) != n:
+        raise ValueError(f"fun returned {len(f)} and atol has {len(atol)} components; "
+                         f"the state has {n}")
+    if h0 is None:
+        scale = [atol[j] + rtol * abs(y[j]) for j in range(n)]
+        d0 = math.sqrt(sum((y[j] / scale[j]) ** 2 for j in range(n)) / n)
+        d1 = math.sqrt(sum((f[j] / scale[j]) ** 2 for j in range(n)) / n)
+        h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
+        h0 = min(h0, t_end - t)
+    h = min(h0, max_step, t_end - t)
+    g_prev = [g(y) for g in guards]
+    armed = [v > 0.0 for v in g_prev]
+    ts, ys = [t], [y]
+    nsteps = 0
+    rejected = False
+    while t < t_end:
+        if nsteps >= max_steps:
+            raise SolverError(f"t = {t:.9g} s: more than max_steps = {max_steps} steps")
+        h = min(h, max_step)
+        remaining = t_end - t
+        tiny = 16.0 * math.ulp(max(abs(t), 1.0))
+        if remaining <= tiny:  # an event fell on t_end to rounding: the segment is done
+            break
+        last = h >= remaining * (1.0 - LAST_STEP_SLACK)
+        if last:  # land exactly on t_end rather than leave a sliver of a step
+            h = remaining
+        if h <= tiny:
+            raise SolverError(f"t = {t:.9g} s: step size {h:.3g} s underflows the time")
+        y_new, f_new, err, K = dp_step(fun, t, y, f, h)
+        nfev += 6
+        en = math.sqrt(
+            sum((ej / (aj + rtol * max(abs(yj), abs(yn)))) ** 2
+                for ej, aj, yj, yn in zip(err, atol, y, y_new)) / n
+        )
+        if not math.isfinite(en):
+            raise SolverError(
+                f"t = {t:.9g} s: non-finite state or derivative in a step of {h:.3g} s")
+        if en > 1.0:
+            h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+            rejected = True
+            continue
+        # accepted step: look for a guard crossing inside it
+        g_new = [g(y_new) for g in guards]
+        first, t_hit = None, math.inf
+        for i, g in enumerate(guards):
+            if armed[i] and g_new[i] <= 0.0:
+                s_hit = _root(lambda s, g=g, y=y, K=K, h=h: g(dp_dense(y, K, h, s)),
+                              g_prev[i], g_new[i])
+                if t + s_hit * h < t_hit:
+                    first, t_hit = i, t + s_hit * h
+        if first is not None:
+            dt = t_hit - t
+            if dt > 0.0:  # reach the event by error-controlled steps (one, almost always)
+                sub = integrate_segment(fun, t, y, t_hit, rtol=rtol, atol=atol, h0=dt,
+                                        max_step=max_step)
+                y_hit = sub.ys[-1]
+                nfev += sub.nfev - 1
+            else:
+                y_hit = y
+            ts.append(t_hit)
+            ys.append(y_hit)
+            return SegmentResult(ts, ys, first, h, nfev, nsteps + 1)
+        for i in range(len(guards)):
+            if g_new[i] > 0.0:
+                armed[i] = True
+        g_prev = g_new
+        t, y, f = (t_end if last else t + h), y_new, f_new
+        ts.append(t)
+        ys.append(y)
+        nsteps += 1
+        grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
+        h *= min(grow, 1.0) if rejected else grow  # no growth right after a rejection
+        rejected = False
+    return SegmentResult(ts, ys, None, h, nfev, nsteps)
+
+
+def _root(fn, g0: float, g1: float) -> float:
+    """Fraction s in [0, 1] of the step at which the dense-output guard ``fn(s)`` vanishes."""
+    if g1 == 0.0:
+        return 1.0
+    lo = fn(0.0)
+    if lo <= 0.0:  # rounding at an armed start: take the step start
+        return 0.0
+    hi = fn(1.0)
+    if hi > 0.0:  # dense output disagrees with the step end in the last bits
+        return 1.0
+    return brentq(fn, 0.0, 1.0, xtol=1e-15, rtol=4 * math.ulp(1.0))
