@@ -15,6 +15,7 @@ from scipy.special import betainc
 
 from decel import contact
 from decel import exact as ex
+from decel.exact import phase1
 
 PAPER = dict(E=4.75e7, h=4.78e-3, R=0.12, nu=0.35)
 M = 4.0  # container mass of Fig. "pingpongmodel" [kg]
@@ -74,7 +75,7 @@ def test_quadrature_converges_with_precision():
 def test_phase1_branches_meet_at_switch():
     """Direct F1 below SWITCH, turning-point form above: continuous across Q1 Z^(3/2) = SWITCH."""
     a, b, m, V0 = PHASE1_CASES[0]
-    zs = ex.phase1_max_deflection(a=a, b=b, m=m, V0=V0) * ex.SWITCH ** (2 / 3)
+    zs = ex.phase1_max_deflection(a=a, b=b, m=m, V0=V0) * phase1.SWITCH ** (2 / 3)
     lo, hi = (ex.phase1_time(zs * f, a=a, b=b, m=m, V0=V0) for f in (1 - 1e-10, 1 + 1e-10))
     zdot = math.sqrt(V0**2 - 2 * float(_u1(a, b)(mpmath.mpf(zs))) / m)
     assert hi - lo == pytest.approx(2e-10 * zs / zdot, rel=1e-4)   # no jump, just dt = dZ/Z'

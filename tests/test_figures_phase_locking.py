@@ -19,10 +19,10 @@ from matplotlib.figure import Figure  # noqa: E402
 
 import decel  # noqa: E402
 from decel.analysis import locking as lk  # noqa: E402
-from decel.paper import contours  # noqa: E402
 from decel.exercises import check  # noqa: E402
 from decel.exercises import phase_locking as ex  # noqa: E402
 from decel.figures import phase_locking as fp  # noqa: E402
+from decel.paper import contours  # noqa: E402
 from decel.paper.presets import CONTOUR_PANELS, CONTOUR_T_END  # noqa: E402
 
 K_SMALL = [600.0, 1800.0, 4200.0]  # a coarse k axis for the figure tests [N/m]

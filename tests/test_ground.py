@@ -12,11 +12,13 @@ from hypothesis import strategies as st
 from scipy.optimize import brentq
 
 import decel
+from decel.analysis.ground import RHO_WATER
 from decel.constants import G
 from decel.model.energy import shell_energy
 from decel.model.equations import contact_elastic
 from decel.paper import grounds as gr
 from decel.paper.claims import ground_types as cs
+from decel.paper.grounds import calibration, tables
 
 BASE = gr.default_base()
 _FAST = settings(max_examples=8, deadline=None)
@@ -44,7 +46,7 @@ def test_ground_parameters_are_validated(field, value, msg):
 
 
 def test_on_ground_rejects_other_types():
-    with pytest.raises(ValueError, match="must be a decel.paper.grounds.Ground"):
+    with pytest.raises(ValueError, match="must be a decel.analysis.ground.Ground"):
         gr.on_ground(BASE, "sand")
     with pytest.raises(ValueError, match="must be a decel.DropParams"):
         gr.on_ground({"K": 1.0}, gr.Ground(name="sand"))
@@ -107,7 +109,7 @@ def test_softer_ground_gives_lower_peaks(s1, ratio):
 
 def test_drag_coefficient_inverts_the_drag_formula():
     R = 0.12
-    B = 0.5 * gr.RHO_WATER * 1.7 * math.pi * R**2
+    B = 0.5 * RHO_WATER * 1.7 * math.pi * R**2
     assert math.isclose(gr.drag_coefficient(B, R=R), 1.7, rel_tol=1e-12)
     with pytest.raises(ValueError, match=r"R \[m\] = 0.0: must be > 0"):
         gr.drag_coefficient(1.0, R=0.0)
@@ -166,7 +168,8 @@ def test_stuck_fallback_agrees_with_the_integrated_synchronism():
     r = decel.simulate(p, t_end=gr.T_END, rtol=gr.RTOL)
     T = [e.t for e in r.events if e.kind == "z-turn"][1]
     assert math.isclose(T, r.synchronism_time, rel_tol=1e-6)
-    assert math.isclose(gr._stuck_synchronism(p, T, "consistent"), r.synchronism, rel_tol=1e-3)
+    stuck = tables._stuck_synchronism(p, T, "consistent")
+    assert math.isclose(stuck, r.synchronism, rel_tol=1e-3)
 
 
 def test_rigid_ground_limit_caps_the_low_speed_peak():
@@ -201,7 +204,7 @@ def test_calibration_reproduces_the_committed_constants_and_is_a_local_optimum()
     # the committed constants give the calibration's peaks (rounding only)
     np.testing.assert_allclose(gr.peak_table(), cal.peaks_g, rtol=1e-3)
     np.testing.assert_allclose(np.log(cal.peaks_g / gr.TABLE_PEAK_G), cal.log_residuals)
-    lo, hi = gr._S_BOUNDS
+    lo, hi = calibration._S_BOUNDS
     for j, name in enumerate(gr.GROUNDS):
         if not gr.GROUNDS[name].fitted:
             continue
@@ -217,7 +220,7 @@ def test_calibration_reproduces_the_committed_constants_and_is_a_local_optimum()
         for ds, dw in ((1.03, 0.0), (1 / 1.03, 0.0), (1.0, 1.0), (1.0, -1.0)):
             s = g0.stiffness_scale * ds
             w = getattr(g0, loss) + dw * max(1.0, 0.03 * getattr(g0, loss))
-            if not (lo <= s <= hi and 0.0 <= w <= gr._W_MAX):
+            if not (lo <= s <= hi and 0.0 <= w <= calibration._W_MAX):
                 continue
             g1 = gr.Ground(name=name, stiffness_scale=s, **{loss: w})
             r = np.log(gr.peaks(BASE, g1) / target)

@@ -196,9 +196,18 @@ def test_spring_explorer_linear_stiffness_and_bounds():
     assert box.controls["ratio"].value == 1.0
 
 
-def test_importing_the_widgets_does_no_work():
-    code = ("import sys, decel.widgets; "
+def test_importing_the_core_skips_the_book_layer():
+    """``import decel`` (models, solvers, paper) loads neither widgets nor plotting."""
+    code = ("import sys, decel; "
             "assert 'ipywidgets' not in sys.modules and 'matplotlib' not in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
+
+
+def test_importing_the_widgets_does_no_work():
+    """Importing ``decel.widgets`` builds no widget and no figure and runs no drop."""
+    code = ("import decel.widgets, matplotlib.pyplot as plt; "
+            "from ipywidgets.widgets.widget import _instances; "
+            "assert not _instances and not plt.get_fignums()")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
 
 

@@ -33,6 +33,8 @@ _HEADROOM = 0.15  # extra span on each side when the limits change [-]
 _KEEP = 0.6  # axis limits are kept while the data fill at least this part of the span [-]
 _PNG_LEVEL = 1  # zlib level of the PNG: fast to write, little larger [-]
 
+_POINT_SPAN = 1e-9  # a span below this fraction of the values' size is drawn as a point [-]
+
 
 def nice_limits(lo: float, hi: float) -> tuple[float, float]:
     """``(lo, hi)`` widened outward to multiples of a 1-2-5 step (about 4-10 steps per span),
@@ -47,8 +49,9 @@ def nice_limits(lo: float, hi: float) -> tuple[float, float]:
     (1.5, 4.5)
     """
     span = hi - lo
-    if not span / _TICKS >= sys.float_info.min:  # a point (or a span below double range)
-        size = max(abs(lo), abs(hi))
+    size = max(abs(lo), abs(hi))
+    # a point, a span below double range, or one too narrow for steps above rounding noise
+    if not span / _TICKS >= sys.float_info.min or span <= _POINT_SPAN * size:
         span = size if size / _TICKS >= sys.float_info.min else 1.0
         lo, hi = lo - 0.5 * span, hi + 0.5 * span
         span = hi - lo
