@@ -18,7 +18,27 @@ def _describe(name: str, unit: str, value: object) -> str:
 
 
 def finite(name: str, value: float, unit: str = "") -> float:
-    """Return ``value`` as float, or raise ValueError if it is not a finite real number."""
+    """Return ``value`` as float, or raise ValueError if it is not a finite real number.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : float
+        The value to check, in the unit ``unit``; anything ``float()`` accepts.
+    unit : str, optional
+        Unit of ``value``, printed in brackets in the error message (``""``: none).
+
+    Returns
+    -------
+    float
+        ``float(value)``, in the unit ``unit``.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a real number or is not finite.
+    """
     try:
         x = float(value)
     except (TypeError, ValueError):
@@ -29,7 +49,27 @@ def finite(name: str, value: float, unit: str = "") -> float:
 
 
 def positive(name: str, value: float, unit: str = "") -> float:
-    """Return ``value`` as float, or raise ValueError unless it is finite and > 0."""
+    """Return ``value`` as float, or raise ValueError unless it is finite and > 0.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : float
+        The value to check, in the unit ``unit``; anything ``float()`` accepts.
+    unit : str, optional
+        Unit of ``value``, printed in brackets in the error message (``""``: none).
+
+    Returns
+    -------
+    float
+        ``float(value)``, in the unit ``unit``.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a finite real number > 0.
+    """
     x = finite(name, value, unit)
     if x <= 0.0:
         raise ValueError(f"{_describe(name, unit, value)}: must be > 0")
@@ -37,7 +77,27 @@ def positive(name: str, value: float, unit: str = "") -> float:
 
 
 def nonnegative(name: str, value: float, unit: str = "") -> float:
-    """Return ``value`` as float, or raise ValueError unless it is finite and >= 0."""
+    """Return ``value`` as float, or raise ValueError unless it is finite and >= 0.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : float
+        The value to check, in the unit ``unit``; anything ``float()`` accepts.
+    unit : str, optional
+        Unit of ``value``, printed in brackets in the error message (``""``: none).
+
+    Returns
+    -------
+    float
+        ``float(value)``, in the unit ``unit``.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a finite real number >= 0.
+    """
     x = finite(name, value, unit)
     if x < 0.0:
         raise ValueError(f"{_describe(name, unit, value)}: must be >= 0")
@@ -45,7 +105,29 @@ def nonnegative(name: str, value: float, unit: str = "") -> float:
 
 
 def in_range(name: str, value: float, lo: float, hi: float, unit: str = "") -> float:
-    """Return ``value`` as float, or raise ValueError unless lo < value < hi (open interval)."""
+    """Return ``value`` as float, or raise ValueError unless lo < value < hi (open interval).
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : float
+        The value to check, in the unit ``unit``; anything ``float()`` accepts.
+    lo, hi : float
+        Open bounds of the admitted interval, in the unit ``unit``.
+    unit : str, optional
+        Unit of ``value``, printed in brackets in the error message (``""``: none).
+
+    Returns
+    -------
+    float
+        ``float(value)``, in the unit ``unit``.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a finite real number with ``lo < value < hi``.
+    """
     x = finite(name, value, unit)
     if not lo < x < hi:
         raise ValueError(f"{_describe(name, unit, value)}: must lie in ({lo}, {hi})")
@@ -53,7 +135,27 @@ def in_range(name: str, value: float, lo: float, hi: float, unit: str = "") -> f
 
 
 def choice(name: str, value: str, allowed: Iterable[str]) -> str:
-    """Return ``value`` if it is one of ``allowed``, else raise ValueError listing them."""
+    """Return ``value`` if it is one of ``allowed``, else raise ValueError listing them.
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : str
+        The option to check.
+    allowed : iterable of str
+        The admitted options.
+
+    Returns
+    -------
+    str
+        ``value``, unchanged.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not in ``allowed``.
+    """
     allowed = tuple(allowed)
     if value not in allowed:
         known = ", ".join(repr(a) for a in allowed)

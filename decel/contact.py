@@ -44,14 +44,23 @@ def force_coefficients(*, E: float, h: float, R: float, nu: float) -> tuple[floa
 
     Parameters
     ----------
-    E : Young's modulus of the shell [Pa].
-    h : shell thickness [m].
-    R : shell radius [m].
-    nu : Poisson ratio [-], in (-1, 0.5).
+    E : float
+        Young's modulus of the shell [Pa], > 0.
+    h : float
+        Shell thickness [m], > 0.
+    R : float
+        Shell radius [m], > 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
 
     Returns
     -------
-    (a, b, c) : a in [N/m^(1/2)], b in [N/m^2], c in [N].
+    a : float
+        Coefficient of ``sqrt(e)`` in ``F_I`` [N/m^(1/2)], ``pi E h^(5/2) / (20 X R)``.
+    b : float
+        Coefficient of ``e^2`` in ``F_I`` [N/m^2], ``pi E h / (48 R)``.
+    c : float
+        Constant force of ``F_II`` [N], ``pi E h^3 / (144 R)``.
 
     Examples
     --------
@@ -74,6 +83,21 @@ def critical_ratio(nu: float) -> float:
 
     ``U_I = U_II`` reduces, after dividing by ``pi E h^3 e / (144 R)``, to this equation in
     ``s = e/h``; it depends on the Poisson ratio alone.
+
+    Parameters
+    ----------
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+
+    Returns
+    -------
+    float
+        ``s = e_c / h`` [-], the positive root (found by ``brentq``, ``xtol = 1e-15``).
+
+    Examples
+    --------
+    >>> round(critical_ratio(0.35), 6)
+    3.527256
     """
     nu = v.in_range("nu", nu, -1.0, 0.5, "-")
     q = 72.0 / (5.0 * _x_factor(nu))
@@ -86,8 +110,15 @@ def critical_deflection(*, h: float, nu: float) -> float:
 
     Parameters
     ----------
-    h : shell thickness [m].
-    nu : Poisson ratio [-].
+    h : float
+        Shell thickness [m], > 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+
+    Returns
+    -------
+    float
+        ``e_c = h * critical_ratio(nu)`` [m] (:func:`critical_ratio`).
 
     Examples
     --------
@@ -101,7 +132,23 @@ def critical_deflection(*, h: float, nu: float) -> float:
 def crossover_deflection(*, a: float, b: float) -> float:
     """Deflection [m] where the two terms of ``F_I`` are equal, ``a sqrt(e) = b e^2``.
 
-    Parameters: ``a`` [N/m^(1/2)], ``b`` [N/m^2]. Returns ``(a/b)^(2/3)`` [m].
+    Parameters
+    ----------
+    a : float
+        Coefficient of ``sqrt(e)`` in ``F_I`` [N/m^(1/2)], > 0.
+    b : float
+        Coefficient of ``e^2`` in ``F_I`` [N/m^2], > 0.
+
+    Returns
+    -------
+    float
+        The crossover deflection ``(a/b)^(2/3)`` [m].
+
+    Examples
+    --------
+    >>> a, b, c = force_coefficients(E=4.75e7, h=4.78e-3, R=0.12, nu=0.35)
+    >>> round(crossover_deflection(a=a, b=b) * 1e3, 4)   # mm
+    4.8288
     """
     a = v.positive("a", a, "N/m^(1/2)")
     b = v.positive("b", b, "N/m^2")
@@ -113,9 +160,29 @@ def energy(e, *, a: float, b: float, c: float, e_c: float):
 
     Parameters
     ----------
-    e : deflection [m], scalar or array, >= 0.
-    a, b, c : force coefficients [N/m^(1/2)], [N/m^2], [N] from :func:`force_coefficients`.
-    e_c : critical deflection [m].
+    e : float or array_like
+        Deflection [m], finite and >= 0.
+    a : float
+        Coefficient [N/m^(1/2)] from :func:`force_coefficients` (not checked).
+    b : float
+        Coefficient [N/m^2] from :func:`force_coefficients` (not checked).
+    c : float
+        Coefficient [N] from :func:`force_coefficients` (not checked).
+    e_c : float
+        Critical deflection [m] (not checked): ``U_I`` is used for ``e <= e_c``, ``U_II``
+        above; the energy is continuous only for the ``e_c`` of :func:`critical_deflection`.
+
+    Returns
+    -------
+    numpy.float64 or numpy.ndarray
+        ``U(e)`` [J], a scalar for scalar ``e``, else an array of the shape of ``e``.
+
+    Examples
+    --------
+    >>> a, b, c = force_coefficients(E=4.75e7, h=4.78e-3, R=0.12, nu=0.35)
+    >>> e_c = critical_deflection(h=4.78e-3, nu=0.35)
+    >>> energy([0.0, 0.01, 0.03], a=a, b=b, c=c, e_c=e_c).round(6).tolist()   # J
+    [0.0, 0.068981, 0.604074]
     """
     e = _deflection(e)
     u1 = 2.0 / 3.0 * a * e**1.5 + b / 3.0 * e**3
@@ -127,6 +194,32 @@ def force(e, *, a: float, b: float, c: float, e_c: float):
     """Magnitude of the contact force dU/de [N] (pushes the container up).
 
     ``a sqrt(e) + b e^2`` for ``e <= e_c``, ``4 a sqrt(e) + c`` above; ``e`` [m] >= 0.
+
+    Parameters
+    ----------
+    e : float or array_like
+        Deflection [m], finite and >= 0.
+    a : float
+        Coefficient [N/m^(1/2)] from :func:`force_coefficients` (not checked).
+    b : float
+        Coefficient [N/m^2] from :func:`force_coefficients` (not checked).
+    c : float
+        Coefficient [N] from :func:`force_coefficients` (not checked).
+    e_c : float
+        Critical deflection [m] of the phase I -> II switch (not checked).
+
+    Returns
+    -------
+    numpy.float64 or numpy.ndarray
+        Force magnitude [N], >= 0; a scalar for scalar ``e``, else an array of the shape of
+        ``e``.
+
+    Examples
+    --------
+    >>> a, b, c = force_coefficients(E=4.75e7, h=4.78e-3, R=0.12, nu=0.35)
+    >>> e_c = critical_deflection(h=4.78e-3, nu=0.35)
+    >>> force([0.0, 0.01, 0.03], a=a, b=b, c=c, e_c=e_c).round(4).tolist()   # N
+    [0.0, 16.539, 29.7321]
     """
     e = _deflection(e)
     s = np.sqrt(e)
@@ -149,7 +242,28 @@ def friction_work(e, *, E: float, h: float, R: float, nu: float, mu: float):
 
     Parameters
     ----------
-    e : deflection [m]; E [Pa]; h [m]; R [m]; nu [-]; mu : friction coefficient [-] >= 0.
+    e : float or array_like
+        Deflection [m], finite and >= 0.
+    E : float
+        Young's modulus of the shell [Pa], > 0.
+    h : float
+        Shell thickness [m], > 0.
+    R : float
+        Shell radius [m], > 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    mu : float
+        Friction coefficient [-], >= 0.
+
+    Returns
+    -------
+    numpy.float64 or numpy.ndarray
+        ``W(e)`` [J], a scalar for scalar ``e``, else an array of the shape of ``e``.
+
+    Examples
+    --------
+    >>> round(float(friction_work(0.01, E=4.75e7, h=4.78e-3, R=0.12, nu=0.35, mu=0.3)), 6)
+    0.061071
     """
     E = v.positive("E", E, "Pa")
     h = v.positive("h", h, "m")
@@ -166,10 +280,19 @@ def impact_time(*, V0: float, c: float, R: float, h: float) -> float:
 
     Parameters
     ----------
-    V0 : impact velocity [m/s] (sign ignored, must be non-zero).
-    c : speed of sound in the wall [m/s].
-    R : shell radius [m].
-    h : wall thickness [m].
+    V0 : float
+        Impact velocity [m/s], finite and non-zero (sign ignored).
+    c : float
+        Speed of sound in the wall [m/s], > 0.
+    R : float
+        Shell radius [m], > 0.
+    h : float
+        Wall thickness [m], > 0.
+
+    Returns
+    -------
+    float
+        The printed estimate ``tau`` [s].
 
     Examples
     --------

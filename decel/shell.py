@@ -74,6 +74,18 @@ def _mode_index(n: object) -> int:
 def thickness_parameter(*, h: float, R: float) -> float:
     """``h^2 / (12 R^2)`` [-] for thickness ``h`` [m] and radius ``R`` [m].
 
+    Parameters
+    ----------
+    h : float
+        Shell thickness [m], > 0.
+    R : float
+        Mid-surface radius of the shell [m], > 0.
+
+    Returns
+    -------
+    float
+        Thickness parameter ``tau = h^2 / (12 R^2)`` [-].
+
     Examples
     --------
     >>> round(thickness_parameter(h=4.78e-3, R=0.12), 8)
@@ -88,6 +100,22 @@ def frequency_prefactor(*, E: float, rho: float, nu: float, R: float) -> float:
     """``c_p / (2 pi R)`` [Hz], ``c_p = sqrt(E / (rho (1 - nu^2)))``; ``f = Omega`` times this.
 
     E [Pa], rho [kg/m^3], nu [-] in (-1, 0.5), R [m].
+
+    Parameters
+    ----------
+    E : float
+        Young's modulus of the shell [Pa], > 0.
+    rho : float
+        Density of the shell material [kg/m^3], > 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    R : float
+        Mid-surface radius of the shell [m], > 0.
+
+    Returns
+    -------
+    float
+        ``c_p / (2 pi R)`` [Hz]: the frequency per unit of dimensionless ``Omega``.
 
     Examples
     --------
@@ -128,6 +156,28 @@ def polynomial_coefficients(
 ) -> np.ndarray:
     """Coefficients of the frequency polynomial in ``Omega^2`` [-], highest power first.
 
+    Parameters
+    ----------
+    n : int
+        Mode index [-], integer >= 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    thickness : float
+        Thickness parameter ``tau = h^2 / (12 R^2)`` [-], passed directly; >= 0 for the
+        classical theory, > 0 for the shear theory.
+    theory : {"classical", "shear"}, optional
+        Shell theory (module docstring).
+    shear_factor : float, optional
+        Transverse shear correction factor ``kappa`` [-], > 0; used (and checked) only by the
+        shear theory.
+
+    Returns
+    -------
+    numpy.ndarray
+        The 3 (classical) or 4 (shear) coefficients [-] of the polynomial in ``Omega^2``,
+        highest power first. No special case for ``n = 0`` here (see
+        :func:`dimensionless_roots`).
+
     Examples
     --------
     >>> polynomial_coefficients(1, nu=0.3, thickness=0.0).tolist()
@@ -153,11 +203,29 @@ def dimensionless_roots(
 
     Parameters
     ----------
-    n : mode index, integer >= 0.
-    nu : Poisson ratio [-], in (-1, 0.5).
-    thickness : ``h^2 / (12 R^2)`` [-], passed directly (>= 0 classical, > 0 shear).
-    theory : "classical" (2 roots) or "shear" (3 roots); n = 0 gives 1 root (breathing).
-    shear_factor : transverse shear correction factor [-] (shear theory only).
+    n : int
+        Mode index [-], integer >= 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    thickness : float
+        Thickness parameter ``h^2 / (12 R^2)`` [-], passed directly (>= 0 classical,
+        > 0 shear).
+    theory : {"classical", "shear"}, optional
+        "classical" (2 roots) or "shear" (3 roots); n = 0 gives 1 root (breathing).
+    shear_factor : float, optional
+        Transverse shear correction factor [-] (shear theory only).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``Omega`` [-], ascending: 2 values (classical) or 3 (shear) for ``n >= 1``, the
+        single breathing value ``sqrt(2 (1 + nu))`` for ``n = 0``. For ``n = 1`` the first
+        is the rigid-body translation, 0.
+
+    Raises
+    ------
+    ArithmeticError
+        If a root ``Omega^2`` is complex or negative beyond the rounding tolerance.
 
     Examples
     --------
@@ -186,6 +254,29 @@ def mode_frequencies(
 
     E [Pa], rho [kg/m^3], nu [-], mid-surface radius R [m], thickness h [m].
 
+    Parameters
+    ----------
+    n : int
+        Mode index [-], integer >= 0.
+    E : float
+        Young's modulus of the shell [Pa], > 0.
+    rho : float
+        Density of the shell material [kg/m^3], > 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    R : float
+        Mid-surface radius [m], > 0.
+    h : float
+        Shell thickness [m], > 0.
+    theory : {"classical", "shear"}, optional
+        Shell theory; the shear theory uses the default ``shear_factor`` of
+        :func:`dimensionless_roots`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Natural frequencies [Hz], ascending (see :func:`dimensionless_roots` for their number).
+
     Examples
     --------
     >>> mode_frequencies(2, E=2e11, rho=7800.0, nu=0.3, R=2.5, h=0.1).round(2).tolist()
@@ -200,6 +291,23 @@ def dimensionless_table(
     ns: Iterable[int], *, nu: float, thickness: float, theory: str = "classical"
 ) -> np.ndarray:
     """``Omega`` [-] as a 2-D array (branch x n); a branch a mode lacks (n = 0) is NaN.
+
+    Parameters
+    ----------
+    ns : iterable of int
+        Mode indices [-], each an integer >= 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    thickness : float
+        Thickness parameter ``h^2 / (12 R^2)`` [-] (>= 0 classical, > 0 shear).
+    theory : {"classical", "shear"}, optional
+        Shell theory; the shear theory uses the default shear factor.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``Omega`` [-], shape ``(2, len(ns))`` (classical) or ``(3, len(ns))`` (shear); row i
+        is the i-th root in ascending order, NaN where a mode has fewer roots.
 
     Examples
     --------
@@ -220,6 +328,29 @@ def mode_table(
     theory: str = "classical",
 ) -> np.ndarray:
     """Frequencies [Hz] as a 2-D array (branch x n), the layout of the paper's Table "tab:eee".
+
+    Parameters
+    ----------
+    ns : iterable of int
+        Mode indices [-], each an integer >= 0.
+    E : float
+        Young's modulus of the shell [Pa], > 0.
+    rho : float
+        Density of the shell material [kg/m^3], > 0.
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    R : float
+        Mid-surface radius [m], > 0.
+    h : float
+        Shell thickness [m], > 0.
+    theory : {"classical", "shear"}, optional
+        Shell theory; the shear theory uses the default shear factor.
+
+    Returns
+    -------
+    numpy.ndarray
+        Frequencies [Hz], shape ``(2, len(ns))`` (classical) or ``(3, len(ns))`` (shear), NaN
+        where a mode has fewer branches (n = 0).
 
     Examples
     --------

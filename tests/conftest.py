@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
 import time
@@ -11,16 +10,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+#: Jupyter Book 1 run by this interpreter (no PATH lookup: works from a venv not activated)
+JUPYTER_BOOK = (sys.executable, "-c", "from jupyter_book.cli.main import main; main()")
 BUILD_TIMEOUT = 1800  # whole book build [s]; notebooks run with a 300 s cell timeout
-
-
-def _jupyter_book() -> str:
-    """The ``jupyter-book`` script of the interpreter running the tests."""
-    beside = Path(sys.executable).with_name("jupyter-book")
-    found = str(beside) if beside.exists() else shutil.which("jupyter-book")
-    if found is None:
-        pytest.fail("jupyter-book is not installed: python -m pip install -r requirements.txt")
-    return found
 
 
 @pytest.fixture(scope="session")
@@ -28,7 +20,7 @@ def built_book(tmp_path_factory):
     """Build the whole book once; return (completed process, html folder, seconds)."""
     out = tmp_path_factory.mktemp("book-build")
     cmd = [
-        _jupyter_book(),
+        *JUPYTER_BOOK,
         "build",
         str(ROOT),
         "--path-output",

@@ -4,13 +4,11 @@ from __future__ import annotations
 
 import math
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
 from decel import contact, exact
-from decel.exercises import check
 from decel.exercises import contact as ex
 from decel.figures import contact as fc
 from decel.paper.presets import PRINTED_SHELL as S
@@ -20,10 +18,6 @@ EC = contact.critical_deflection(h=S["h"], nu=S["nu"])
 K = {"a": A, "b": B, "c": C, "e_c": EC}
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def test_critical_ratio_figure_plots_the_two_ratios():
@@ -91,12 +85,6 @@ def test_modulus_figure():
         fc.plot_modulus_estimates({"x": -1.0}, printed=S["E"])
 
 
-@pytest.mark.parametrize("key", sorted(ex.EXERCISES))
-def test_checker_accepts_the_answer_and_rejects_a_wrong_one(key):
-    answer = ex.EXERCISES[key].answer()
-    assert check(key, answer)
-    assert not check(key, 1.1 * answer)
-    assert "Hint" in repr(check(key, 1.1 * answer))
 
 
 def test_ex1_answer_solves_the_critical_equation():

@@ -12,7 +12,6 @@ and reject the tempting wrong ones; bad arguments raise ValueErrors naming them.
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
@@ -28,10 +27,6 @@ from decel.paper.ledger import STATUSES
 EB = presets["energy-balance"]
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture(scope="module")

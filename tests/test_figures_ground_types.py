@@ -2,22 +2,14 @@
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
 import decel
-from decel.exercises import check
 from decel.exercises import ground_types as ex
 from decel.figures import ground_types as fg
 from decel.paper import grounds as gr
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def test_calibration_figure_plots_the_residuals():
@@ -50,11 +42,6 @@ def test_synchronism_figure_runs():
     assert isinstance(fig, Figure) and len(fig.axes) == 2
 
 
-@pytest.mark.parametrize("key", sorted(ex.EXERCISES))
-def test_checkers_accept_the_answer_and_reject_a_wrong_one(key):
-    answer = ex.EXERCISES[key].answer()
-    assert check(key, answer)
-    assert not check(key, answer * 1.2 + 1.0)
 
 
 def test_exercise2_answer_is_the_closed_form():

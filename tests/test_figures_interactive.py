@@ -9,7 +9,6 @@ import pytest
 
 import decel
 from decel.constants import G
-from decel.exercises import check
 from decel.exercises.interactive import EXERCISES
 from decel.figures.interactive import (
     offline_jshtml,
@@ -48,15 +47,6 @@ def test_spring_animation_and_bad_ratios():
         payload_sweep_animation(decel.presets["energy-balance"], k_values=[1.0], t_end=0.05)
 
 
-@pytest.mark.parametrize("key", sorted(EXERCISES))
-def test_checkers_accept_the_computed_answer_and_reject_a_wrong_one(key):
-    ex = EXERCISES[key]
-    answer = ex.answer()
-    assert np.isfinite(answer) and answer > 0.0
-    if key not in decel.exercises.known():
-        pytest.skip(f"{key}: decel.exercises.CHAPTERS does not list 'interactive' yet")
-    assert check(key, answer)
-    assert not check(key, answer * (1.0 + 3.0 * ex.rtol))
 
 
 def test_exercise_one_is_the_closed_form():

@@ -9,25 +9,17 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.colors import to_hex  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 import decel  # noqa: E402
-from decel.exercises import check  # noqa: E402
 from decel.exercises.introduction import EXERCISES  # noqa: E402
 from decel.figures import introduction as fi  # noqa: E402
 from decel.figures.style import STATUS_COLOURS, VARIANT_COLOURS  # noqa: E402
 from decel.paper.ledger import STATUSES  # noqa: E402
 from decel.paper.report import claims_table  # noqa: E402
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture(scope="module")
@@ -190,10 +182,3 @@ def test_softer_spring_lowers_the_payload_peak():
     assert EXERCISES["introduction-ex3"].answer() < stiff
 
 
-@pytest.mark.parametrize("key", sorted(EXERCISES))
-def test_checker_accepts_the_answer_and_rejects_a_wrong_one(key):
-    ex = EXERCISES[key]
-    value = ex.answer()
-    assert check(key, value)
-    assert not check(key, value * (1 + 3 * ex.rtol))
-    assert "Hint" in repr(check(key, -value))

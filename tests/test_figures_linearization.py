@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 from matplotlib.figure import Figure
@@ -20,12 +19,6 @@ from decel.exercises import check
 from decel.exercises import linearization as ex
 from decel.figures import linearization as figs
 from decel.model import linearize as lin
-
-
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 @pytest.mark.parametrize("label", lin.FIGURES)

@@ -12,7 +12,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
@@ -28,10 +27,6 @@ from decel.paper.presets import CONTOUR_PANELS, CONTOUR_T_END  # noqa: E402
 K_SMALL = [600.0, 1800.0, 4200.0]  # a coarse k axis for the figure tests [N/m]
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 @pytest.fixture(scope="module")
@@ -100,9 +95,6 @@ def test_measures_figure_plots_the_values_in_their_units():
 
 
 # ---------------------------------------------------------------- exercise checkers
-@pytest.mark.parametrize("key", sorted(ex.EXERCISES))
-def test_checkers_accept_their_computed_answer(key):
-    assert check(key, ex.EXERCISES[key].answer()).correct
 
 
 def test_checkers_reject_tempting_wrong_answers():

@@ -8,7 +8,6 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
@@ -25,10 +24,6 @@ TAU_D = shell.thickness_parameter(h=S["h"], R=2 * S["R"])
 PREFACTOR = 32.0  # a prefactor for the changed panel [Hz]
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def _branches():

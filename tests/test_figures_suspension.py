@@ -8,14 +8,12 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from decel import springs  # noqa: E402
 from decel.constants import G  # noqa: E402
-from decel.exercises import check  # noqa: E402
 from decel.exercises.suspension import EX2_PARAMS, EX3_PARAMS, EXERCISES  # noqa: E402
 from decel.figures import suspension as fs  # noqa: E402
 
@@ -23,10 +21,6 @@ K, M, L0 = 1200.0, 0.5, 0.09  # energy-balance springs [N/m], payload [kg], rest
 L1_PRE = 0.1  # the chapter's pretensioned length [m]
 
 
-@pytest.fixture(autouse=True)
-def _close_figures():
-    yield
-    plt.close("all")
 
 
 def _line(ax, text):
@@ -112,10 +106,3 @@ def test_exercise_answers_are_physical():
                         rel_tol=1e-10)
 
 
-@pytest.mark.parametrize("key", sorted(EXERCISES))
-def test_checker_accepts_the_answer_and_rejects_wrong_ones(key):
-    answer = EXERCISES[key].answer()
-    assert check(key, answer).correct
-    assert not check(key, -answer).correct  # the sign slip of the paper
-    assert not check(key, 1.1 * answer).correct
-    assert "Hint" in repr(check(key, 1.1 * answer))

@@ -19,9 +19,17 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from decel.analysis.ground import GROUNDS, ground, on_ground
 from decel.constants import G
 from decel.widgets import drop_explorer, shell_modes_explorer, spring_force_explorer
-from decel.widgets.drop import compute_drop, default_values, readout_html
+from decel.widgets.drop import (
+    DROP_CONTROLS,
+    NO_GROUND,
+    compute_drop,
+    default_values,
+    ground_choices,
+    readout_html,
+)
 from decel.widgets.drop_figure import DropFigure, nice_limits
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -78,8 +86,6 @@ def test_wall_hit_follows_the_rattle_limit(box):
 
 
 def _controls():
-    from decel.widgets.drop import DROP_CONTROLS
-
     return DROP_CONTROLS
 
 
@@ -223,12 +229,7 @@ def test_explorer_notebook_ships_no_widget_state_or_outputs():
 
 
 def test_ground_dropdown_applies_the_calibrated_ground():
-    from decel.widgets.drop import NO_GROUND, ground_choices
-
-    if len(ground_choices()) == 1:
-        pytest.skip("decel.paper.grounds is not in this tree: the explorer has no ground control")
-    from decel.paper.grounds import ground, on_ground
-
+    assert ground_choices() == (NO_GROUND, *GROUNDS)
     box = drop_explorer()
     as_set = box.data.result.params
     box.controls["ground"].value = "sand"

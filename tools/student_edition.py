@@ -70,12 +70,17 @@ def student_config(text: str, cache: Path = CACHE) -> str:
     return yaml.safe_dump(cfg, sort_keys=False)
 
 
+#: the Jupyter Book 1 command line of the running interpreter (works from a venv that is not
+#: activated, where ``jupyter-book`` is not on PATH)
+JUPYTER_BOOK = (sys.executable, "-c", "from jupyter_book.cli.main import main; main()")
+
+
 def build(output: Path = OUTPUT, cache: Path = CACHE) -> int:
     """Build the student edition into ``output`` (execution cache ``cache``); exit code."""
     output.mkdir(parents=True, exist_ok=True)
     cfg_path = output / "student_config.yml"
     cfg_path.write_text(student_config((ROOT / "_config.yml").read_text(), cache))
-    cmd = ["jupyter-book", "build", str(ROOT), "--config", str(cfg_path),
+    cmd = [*JUPYTER_BOOK, "build", str(ROOT), "--config", str(cfg_path),
            "--path-output", str(output), "-W", "--builder", "html"]
     return subprocess.call(cmd, cwd=ROOT, stdin=subprocess.DEVNULL)
 

@@ -27,6 +27,24 @@ def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
     velocity, so its Coulomb power is zero. These are exactly the integrands of the
     quadrature states ``y[4:11]`` (:mod:`decel.model.equations`).
 
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`), either variant, with or without payload.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Arrays of power [W] on ``result.t``, keyed ``"stokes"``, ``"rayleigh"``,
+        ``"coulomb_ground"``, ``"air"``, ``"payload_viscous"``, ``"payload_coulomb"`` (the
+        two payload channels are zero without a payload), ``"dissipated"`` (their sum) and
+        ``"coupling"`` (zero unless the variant is ``"paper"`` with a payload).
+
+    Raises
+    ------
+    ValueError
+        If ``result`` is not a :class:`~decel.solvers.drop.DropResult`.
+
     Examples
     --------
     >>> import decel

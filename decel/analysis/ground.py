@@ -39,7 +39,20 @@ RHO_WATER = 1000.0  # density of water [kg/m^3]
 
 @dataclass(frozen=True)
 class GroundReading:
-    """How one surface is read: the parameter fitted beside the stiffness scale, and why."""
+    """How one surface is read: the parameter fitted beside the stiffness scale, and why.
+
+    Attributes
+    ----------
+    loss : str
+        The loss parameter of :class:`Ground` fitted beside the stiffness scale:
+        ``"damping"`` (Stokes, added to ``A`` [N s/m]) or ``"drag"`` (Rayleigh, added to
+        ``B`` [kg/m]).
+    note : str
+        The reading of the surface, in words.
+    fitted : bool
+        True (default) if the ground's parameters are fitted in the calibration; False for
+        the base's own ground (the identity).
+    """
 
     loss: str  # "damping" (Stokes, N s/m) or "drag" (Rayleigh, kg/m)
     note: str
@@ -81,6 +94,23 @@ class Ground:
     stiffness_scale : factor s on the contact law a, b, c, K [-] (> 0; 1 = the base).
     damping : Stokes damping added to ``A`` [N s/m]; drag : Rayleigh drag added to ``B`` [kg/m].
 
+    Attributes
+    ----------
+    name : str
+        The surface, one of :data:`GROUNDS` (``"concrete"``, ``"grass"``, ``"sand"``,
+        ``"water"``).
+    stiffness_scale : float
+        Factor s on the contact law ``a, b, c, K`` [-], > 0; default 1 (the base's law).
+    damping : float
+        Stokes damping added to the contact's ``A`` [N s/m], >= 0; default 0.
+    drag : float
+        Rayleigh drag added to the contact's ``B`` [kg/m], >= 0; default 0.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``name`` or a parameter out of its range.
+
     Examples
     --------
     >>> Ground(name="sand", stiffness_scale=0.5).damping
@@ -108,6 +138,26 @@ class Ground:
 def on_ground(params: DropParams, ground: Ground) -> DropParams:
     """The drop ``params`` on ``ground``: ``a, b, c, K`` times s, ``A + damping``, ``B + drag``.
 
+    Parameters
+    ----------
+    params : DropParams
+        The base drop (its contact law is the base's ground).
+    ground : Ground
+        The ground to put it on.
+
+    Returns
+    -------
+    DropParams
+        A copy of ``params`` with ``a`` [N/m^(1/2)], ``b`` [N/m^2], ``c`` [N] and ``K``
+        [N/m] times ``ground.stiffness_scale``, ``A + ground.damping`` [N s/m] and
+        ``B + ground.drag`` [kg/m]; every other field unchanged.
+
+    Raises
+    ------
+    ValueError
+        If ``params`` is not a :class:`~decel.model.params.DropParams` or ``ground`` not a
+        :class:`Ground`.
+
     Examples
     --------
     >>> p = DropParams(K=1000.0, A=2.0)
@@ -128,6 +178,22 @@ def on_ground(params: DropParams, ground: Ground) -> DropParams:
 def ground(name: str) -> Ground:
     """The calibrated ground ``name`` (from :data:`CALIBRATED`, the committed fit).
 
+    Parameters
+    ----------
+    name : str
+        One of :data:`GROUNDS`.
+
+    Returns
+    -------
+    Ground
+        ``Ground(name=name, **CALIBRATED[name])``: stiffness scale [-], damping [N s/m] and
+        drag [kg/m] of the committed calibration.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``name``, or one that has no entry in :data:`CALIBRATED`.
+
     Examples
     --------
     >>> ground("water").name
@@ -146,6 +212,25 @@ def series_scale(*, k_container: float, k_ground: float, p: float) -> float:
     ``s = (1 + (k1 / k2)^(1/p))^(-p)``: the exact reading of :attr:`Ground.stiffness_scale`
     for one power-law term. Units of ``k``: N/m^p (both alike); ``p`` > 0 [-].
 
+    Parameters
+    ----------
+    k_container : float
+        Coefficient ``k1`` of the container's law [N/m^p], > 0.
+    k_ground : float
+        Coefficient ``k2`` of the ground's law [N/m^p] (same unit as ``k_container``), > 0.
+    p : float
+        Power of the deflection in both laws [-], > 0.
+
+    Returns
+    -------
+    float
+        The scale ``s = (1 + (k1 / k2)^(1/p))^(-p)`` [-], in (0, 1).
+
+    Raises
+    ------
+    ValueError
+        If an argument is not > 0.
+
     Examples
     --------
     >>> series_scale(k_container=1.0, k_ground=1.0, p=1.0)    # two equal linear springs
@@ -159,6 +244,23 @@ def series_scale(*, k_container: float, k_ground: float, p: float) -> float:
 
 def drag_coefficient(drag: float, *, R: float) -> float:
     """Coefficient ``C = 2 B / (rho_w pi R^2)`` [-] of a drag ``B`` [kg/m] on a sphere ``R`` [m].
+
+    Parameters
+    ----------
+    drag : float
+        The drag ``B`` of the force ``-B Z'|Z'|`` [kg/m], >= 0 (e.g. :attr:`Ground.drag`).
+    R : float
+        Radius of the sphere [m], > 0.
+
+    Returns
+    -------
+    float
+        The drag coefficient ``C`` [-], with ``rho_w`` = ``RHO_WATER`` = 1000 kg/m^3.
+
+    Raises
+    ------
+    ValueError
+        If ``drag`` is negative or ``R`` not > 0.
 
     Examples
     --------

@@ -34,7 +34,20 @@ __all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillatio
 
 @dataclass(frozen=True)
 class Phase:
-    """One phase: ``label`` in I..IV, the ``cycle`` it belongs to (0, 1, ...), times [s]."""
+    """One phase: ``label`` in I..IV, the ``cycle`` it belongs to (0, 1, ...), times [s].
+
+    Attributes
+    ----------
+    label : str
+        Name of the phase, ``"I"``, ``"II"``, ``"III"`` or ``"IV"`` (see the module docstring).
+    cycle : int
+        Index [-] of the touch-down that starts the cycle (0 for the first, the impact at
+        t = 0 for a run that starts in contact).
+    t0 : float
+        Start of the phase [s].
+    t1 : float
+        End of the phase [s], ``>= t0``.
+    """
 
     label: str
     cycle: int
@@ -47,6 +60,22 @@ def crossings(t, x, direction: int) -> np.ndarray:
 
     Samples with ``x == 0`` carry no sign; the crossing between the last sample of one sign
     and the first of the other is placed by linear interpolation.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], non-decreasing.
+    x : array_like
+        The series sampled at ``t``, same length (any unit; here a velocity [m/s]).
+    direction : int
+        ``+1`` (any value > 0) for upward crossings, from - to +; otherwise downward ones,
+        from + to -.
+
+    Returns
+    -------
+    numpy.ndarray
+        Times [s] of the crossings in the order of the samples; empty if ``x`` has fewer
+        than two non-zero samples or no crossing in that direction.
 
     Examples
     --------
@@ -77,6 +106,19 @@ def _first_after(times: np.ndarray, t: float) -> float | None:
 def impact_phases(result) -> list[Phase]:
     """Phases I-IV of every cycle of a :class:`decel.solvers.drop.DropResult` (see module
     docstring).
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); its ``t`` [s], ``Zdot`` and ``zdot`` [m/s],
+        its ``touch`` events and ``params.gap`` [m] are read.
+
+    Returns
+    -------
+    list of Phase
+        The phases found, cycle by cycle and in the order I, II, III, IV within a cycle; a
+        cycle's list stops at the first phase whose end is not reached (by the end of the
+        run or before the next touch-down). Times in [s].
 
     Examples
     --------
@@ -117,19 +159,62 @@ def impact_phases(result) -> list[Phase]:
 
 
 def bounces(result) -> int:
-    """Number of lift-offs of the container (``lift`` events) in the run."""
+    """Number of lift-offs of the container (``lift`` events) in the run.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); only its ``events`` are read.
+
+    Returns
+    -------
+    int
+        Count of ``lift`` events [-].
+    """
     return sum(1 for e in result.events if e.kind == "lift")
 
 
 def payload_oscillations(result) -> float:
-    """Full relative oscillations of the payload in the run: sign changes of ``z'`` / 2."""
+    """Full relative oscillations of the payload in the run: sign changes of ``z'`` / 2.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); its ``t`` [s] and ``zdot`` [m/s] are read.
+
+    Returns
+    -------
+    float
+        Number of sign changes of ``z'`` (:func:`crossings`, both directions) divided by 2
+        [-]: a multiple of 0.5.
+    """
     n = crossings(result.t, result.zdot, +1).size + crossings(result.t, result.zdot, -1).size
     return n / 2.0
 
 
 def wall_hit(result, *, clearance: float) -> float | None:
     """First time [s] at which ``|z|`` reaches ``clearance`` [m] (the payload touches the inner
-    wall, for a clearance = inner radius minus the payload's half height), else None."""
+    wall, for a clearance = inner radius minus the payload's half height), else None.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); its ``t`` [s] and ``z`` [m] are read.
+    clearance : float
+        Largest relative travel ``|z|`` of the payload before it touches the wall [m], > 0.
+
+    Returns
+    -------
+    float or None
+        Time [s] of the first sample pair at which ``|z|`` reaches ``clearance``, placed by
+        linear interpolation of ``|z|`` (``t[0]`` if the first sample already does); None
+        if ``|z|`` stays below ``clearance``.
+
+    Raises
+    ------
+    ValueError
+        If ``clearance`` is not > 0.
+    """
     if not clearance > 0.0:
         raise ValueError(f"clearance [m] = {clearance!r}: must be > 0")
     over = np.flatnonzero(np.abs(result.z) >= clearance)

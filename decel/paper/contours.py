@@ -29,13 +29,27 @@ PANEL_STARTS = ("equilibrium", "unloaded")  # payload starts offered by panel_sw
 
 
 def panel_k() -> np.ndarray:
-    """The k axis [N/m] of a contour panel: ``N_K`` values over ``CONTOUR_K_RANGE``."""
+    """The k axis [N/m] of a contour panel: ``N_K`` values over ``CONTOUR_K_RANGE``.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``N_K`` = 200 evenly spaced spring stiffnesses [N/m] from 250 to 5000, both ends
+        included.
+    """
 
     return np.linspace(*CONTOUR_K_RANGE, N_K)
 
 
 def panel_times() -> np.ndarray:
-    """The time axis [s] of a contour panel: 0 to ``CONTOUR_T_END`` every ``DT_EVAL``."""
+    """The time axis [s] of a contour panel: 0 to ``CONTOUR_T_END`` every ``DT_EVAL``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Times [s] ``0, DT_EVAL, ..., n DT_EVAL`` with ``n = round(CONTOUR_T_END / DT_EVAL)``
+        (601 samples, 0 to 0.15 s every 0.25 ms).
+    """
 
     n = int(round(CONTOUR_T_END / DT_EVAL))
     return np.linspace(0.0, n * DT_EVAL, n + 1)
@@ -46,14 +60,23 @@ def panel_sweep(name: str, *, variant: str, payload_start: str = "equilibrium"):
 
     Parameters
     ----------
-    name : one of :data:`decel.paper.presets.CONTOUR_PANELS` (a preset name).
-    variant : ``"paper"`` or ``"consistent"``.
-    payload_start : ``"equilibrium"`` (the paper's ``z(0) = z_eq``) or ``"unloaded"``.
+    name : str
+        One of :data:`decel.paper.presets.CONTOUR_PANELS` (a preset name).
+    variant : str
+        ``"paper"`` or ``"consistent"``.
+    payload_start : str, optional
+        ``"equilibrium"`` (default; the paper's ``z(0) = z_eq``) or ``"unloaded"``.
 
     Returns
     -------
-    SweepResult over ``{"k": panel_k()}``, ``t_end = CONTOUR_T_END``, series at
-    :func:`panel_times`; one batched call on ``PANEL_WORKERS`` processes.
+    SweepResult
+        Over ``{"k": panel_k()}`` [N/m], ``t_end = CONTOUR_T_END`` [s], series at
+        :func:`panel_times` [s]; one batched call on ``PANEL_WORKERS`` processes.
+
+    Raises
+    ------
+    ValueError
+        For a ``name``, ``variant`` or ``payload_start`` not among the allowed values.
     """
 
     v.choice("name", name, CONTOUR_PANELS)
@@ -73,6 +96,29 @@ def _panel_sweep(name: str, variant: str, payload_start: str):
 def panel_locking(name: str, *, variant: str, payload_start: str = "equilibrium"
                   ) -> dict[str, np.ndarray]:
     """:func:`sweep_locking` of :func:`panel_sweep` (cached per process).
+
+    Parameters
+    ----------
+    name : str
+        One of :data:`decel.paper.presets.CONTOUR_PANELS` (a preset name).
+    variant : str
+        ``"paper"`` or ``"consistent"``.
+    payload_start : str, optional
+        ``"equilibrium"`` (default; the paper's ``z(0) = z_eq``) or ``"unloaded"``.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        The phase measures keyed as the fields of
+        :class:`~decel.analysis.locking.sweeps.Locking`, each of shape ``(N_K,)`` along
+        :func:`panel_k`: times [s] (``ridge_container``, ``ridge_payload``,
+        ``ridge_offset``, ``window_end``), correlations [-] and ``complete`` (bool).
+
+    Raises
+    ------
+    ValueError
+        For an argument not among the allowed values, or where a measure is undefined
+        (:func:`~decel.analysis.locking.sweeps.sweep_locking`).
 
     Examples
     --------

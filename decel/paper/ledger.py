@@ -29,7 +29,35 @@ _KINDS = ("value", "at least", "at most")
 
 @dataclass(frozen=True)
 class ClaimResult:
-    """The evaluation of one claim (values in the claim's ``unit``)."""
+    """The evaluation of one claim (values in the claim's ``unit``).
+
+    Attributes
+    ----------
+    id : str
+        The claim's short unique name.
+    printed : float
+        The printed value [``unit``].
+    computed : float or None
+        The recomputed value [``unit``]; None when the claim cannot be checked.
+    changed : float or None
+        The value under the claim's named change [``unit``]; None unless the computed
+        value disagrees and the claim has a change.
+    status : str
+        One of :data:`STATUSES`, derived by :meth:`Claim.evaluate`.
+    unit : str
+        The unit of ``printed``, ``computed`` and ``changed`` (e.g. ``"ms"``, ``"g"``,
+        ``"-"``).
+    where : str
+        The place the value is printed (section, equation, figure or table label).
+    quantity : str
+        What the number is.
+    change : str
+        The named change of an input ("" if none).
+    missing : str
+        What the paper does not give ("" unless the claim cannot be checked).
+    chapter : str
+        The book chapter that discusses the claim.
+    """
 
     id: str
     printed: float
@@ -56,6 +84,42 @@ class Claim:
     ``"value"``, ``"at least"`` or ``"at most"`` (the printed number is a bound the computed
     one must satisfy); change / compute_changed : a named change of an input and the value
     under it; chapter : the book chapter that discusses it.
+
+    Attributes
+    ----------
+    id : str
+        Short unique name of the claim.
+    quantity : str
+        What the number is.
+    printed : float
+        The printed value [``unit``].
+    unit : str
+        Unit of ``printed`` and of the computed values (e.g. ``"ms"``, ``"g"``, ``"-"``).
+    where : str
+        The place the value is printed (section, equation, figure or table label).
+    compute : callable or None
+        Function of no arguments returning the recomputed value [``unit``]; None when the
+        paper does not give what it needs (then ``missing`` must say what).
+    rtol : float
+        Relative tolerance of agreement [-], > 0; default 0.01. For a printed value of 0
+        it is an absolute tolerance [``unit``]; unused for the bounds ``"at least"`` and
+        ``"at most"``.
+    kind : str
+        ``"value"`` (default), ``"at least"`` or ``"at most"``.
+    change : str
+        A named change of an input ("" for none); set together with ``compute_changed``.
+    compute_changed : callable or None
+        Function of no arguments returning the value under ``change`` [``unit``].
+    missing : str
+        What the paper does not give ("" if the claim can be computed).
+    chapter : str
+        The book chapter that discusses the claim ("" if none).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``kind``, ``compute`` None without ``missing``, ``change`` without
+        ``compute_changed`` or the other way round, or ``rtol`` not > 0.
     """
 
     id: str
@@ -82,7 +146,21 @@ class Claim:
             raise ValueError(f"rtol [-] = {self.rtol!r}: must be > 0")
 
     def agrees(self, value: float) -> bool:
-        """Whether ``value`` (in ``unit``) satisfies the claim."""
+        """Whether ``value`` (in ``unit``) satisfies the claim.
+
+        Parameters
+        ----------
+        value : float
+            A computed value [``unit``].
+
+        Returns
+        -------
+        bool
+            False for a non-finite ``value``; for ``kind="at least"`` / ``"at most"``,
+            whether ``value >= printed`` / ``value <= printed``; else whether
+            ``|value - printed| <= rtol |printed|`` (``|value| <= rtol`` if ``printed`` is
+            0).
+        """
         if not math.isfinite(value):
             return False
         if self.kind == "at least":
@@ -94,7 +172,19 @@ class Claim:
         return abs(value - self.printed) <= self.rtol * abs(self.printed)
 
     def evaluate(self) -> ClaimResult:
-        """Recompute the claim and derive its status."""
+        """Recompute the claim and derive its status.
+
+        Calls ``compute`` (and, if its value disagrees, ``compute_changed``); whatever they
+        raise propagates.
+
+        Returns
+        -------
+        ClaimResult
+            The printed and computed values [``unit``] and the status: ``"cannot check"``
+            without ``compute``, ``"reproduced"`` if the computed value agrees,
+            ``"reproduced with a named change"`` if only the changed one does, else
+            ``"contradicted"``.
+        """
         computed = changed = None
         if self.compute is None:
             status = "cannot check"
@@ -116,7 +206,21 @@ class Claim:
 
 
 class Ledger(Sequence):
-    """An ordered, read-only collection of claims, looked up by index or by ``id``."""
+    """An ordered, read-only collection of claims, looked up by index or by ``id``.
+
+    Parameters
+    ----------
+    factory : callable
+        Function of no arguments returning the claims (a sequence of :class:`Claim`); it is
+        called once, on first access, so nothing is computed when the ledger is made.
+
+    Raises
+    ------
+    ValueError
+        On first access, if two claims share an ``id``.
+    KeyError
+        On lookup of an unknown ``id``.
+    """
 
     def __init__(self, factory: Callable[[], Sequence[Claim]]):
         self._factory = factory
@@ -147,7 +251,18 @@ class Ledger(Sequence):
         return iter(self._all())
 
     def evaluate(self, chapter: str | None = None) -> list[ClaimResult]:
-        """Evaluate every claim (or those of one ``chapter``)."""
+        """Evaluate every claim (or those of one ``chapter``).
+
+        Parameters
+        ----------
+        chapter : str or None, optional
+            Keep only the claims of this book chapter; None (default) for all.
+
+        Returns
+        -------
+        list of ClaimResult
+            One result per claim kept, in the ledger's order (:meth:`Claim.evaluate`).
+        """
         return [c.evaluate() for c in self._all() if chapter is None or c.chapter == chapter]
 
     def __repr__(self) -> str:

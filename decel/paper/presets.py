@@ -45,7 +45,14 @@ CONTOUR_T_END = 0.15  # time axis of the contour figure [s] (not printed: the fi
 
 
 class UnknownPresetError(KeyError, ValueError):
-    """An unknown preset name (a ``KeyError`` for mappings, a ``ValueError`` for users)."""
+    """An unknown preset name (a ``KeyError`` for mappings, a ``ValueError`` for users).
+
+    Parameters
+    ----------
+    message : str
+        The error text (``args[0]``), naming the unknown preset and the known ones;
+        ``str()`` of the error gives it unquoted.
+    """
 
     def __str__(self) -> str:  # KeyError would quote the whole message
         return str(self.args[0])
@@ -53,7 +60,20 @@ class UnknownPresetError(KeyError, ValueError):
 
 @dataclass(frozen=True)
 class Preset:
-    """One parameter set: the parameters, the drop height H [m], its source and reading."""
+    """One parameter set: the parameters, the drop height H [m], its source and reading.
+
+    Attributes
+    ----------
+    params : DropParams
+        The drop (SI units, see :class:`~decel.model.params.DropParams`); its ``V0`` [m/s]
+        is the impact speed of a drag-free fall from ``H``.
+    H : float
+        Drop height [m] behind ``params.V0`` (the paper does not print it for every set).
+    source : str
+        The figure or passage of the paper the set comes from.
+    note : str
+        How the paper's symbols were read for this set.
+    """
 
     params: DropParams
     H: float
@@ -178,7 +198,19 @@ _FACTORIES: dict[str, Callable[[], Preset]] = {
 
 
 class PresetMap(Mapping):
-    """Read-only mapping ``name -> DropParams`` of the paper's parameter sets."""
+    """Read-only mapping ``name -> DropParams`` of the paper's parameter sets.
+
+    Parameters
+    ----------
+    None
+        ``PresetMap()`` takes no arguments: every instance maps the same names, in the order
+        of the module's factories, and builds a set (once per process) when first asked.
+
+    Raises
+    ------
+    UnknownPresetError
+        On lookup (``presets[name]`` or a method below) of a name that is not a preset.
+    """
 
     def _get(self, name: str) -> Preset:
         if name not in _FACTORIES:
@@ -196,15 +228,48 @@ class PresetMap(Mapping):
         return len(_FACTORIES)
 
     def preset(self, name: str) -> Preset:
-        """The whole :class:`Preset` (params, H, source, note)."""
+        """The whole :class:`Preset` (params, H, source, note).
+
+        Parameters
+        ----------
+        name : str
+            A preset name (a key of the mapping).
+
+        Returns
+        -------
+        Preset
+            The parameter set with its drop height [m], source and note.
+        """
         return self._get(name)
 
     def note(self, name: str) -> str:
-        """How the paper's symbols were read for this set."""
+        """How the paper's symbols were read for this set.
+
+        Parameters
+        ----------
+        name : str
+            A preset name (a key of the mapping).
+
+        Returns
+        -------
+        str
+            The note of the set (:attr:`Preset.note`).
+        """
         return self._get(name).note
 
     def source(self, name: str) -> str:
-        """The figure or passage of the paper the set comes from."""
+        """The figure or passage of the paper the set comes from.
+
+        Parameters
+        ----------
+        name : str
+            A preset name (a key of the mapping).
+
+        Returns
+        -------
+        str
+            The source of the set (:attr:`Preset.source`).
+        """
         return self._get(name).source
 
     def __repr__(self) -> str:

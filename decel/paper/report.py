@@ -30,7 +30,20 @@ _COLOURS = {
 
 
 def format_value(x: float | None, digits: int = 4) -> str:
-    """A number to ``digits`` significant digits, or an em dash for None."""
+    """A number to ``digits`` significant digits, or an em dash for None.
+
+    Parameters
+    ----------
+    x : float or None
+        The value (in whatever unit it carries; the unit is not printed).
+    digits : int, optional
+        Significant digits [-], default 4 (``"g"`` format).
+
+    Returns
+    -------
+    str
+        ``f"{x:.{digits}g}"``, or an em dash (U+2014) for None.
+    """
     if x is None:
         return "\u2014"
     return f"{x:.{digits}g}"
@@ -38,11 +51,23 @@ def format_value(x: float | None, digits: int = 4) -> str:
 
 @dataclass(frozen=True)
 class ClaimsTable:
-    """Evaluated claims ready for display (``_repr_html_`` and a plain-text ``__repr__``)."""
+    """Evaluated claims ready for display (``_repr_html_`` and a plain-text ``__repr__``).
+
+    Attributes
+    ----------
+    rows : tuple of ClaimResult
+        The evaluated claims, in display order (values in each claim's ``unit``).
+    """
     rows: tuple[ClaimResult, ...]
 
     def counts(self) -> dict[str, int]:
-        """Number of claims per status."""
+        """Number of claims per status.
+
+        Returns
+        -------
+        dict of str to int
+            Count [-] of rows for every status of :data:`STATUS_MARK` (zero included).
+        """
         out = {s: 0 for s in STATUS_MARK}
         for r in self.rows:
             out[r.status] += 1
@@ -80,6 +105,20 @@ class ClaimsTable:
 def claims_table(chapter: str | None = None, results: Sequence[ClaimResult] | None = None
                  ) -> ClaimsTable:
     """Evaluate the ledger (or take ``results``) and keep one ``chapter``'s claims.
+
+    Parameters
+    ----------
+    chapter : str or None, optional
+        Keep only the claims of this book chapter; None (default) for all.
+    results : sequence of ClaimResult or None, optional
+        Already evaluated claims; None (default) evaluates the ledger ``decel.claims``
+        (only the claims of ``chapter``, if given).
+
+    Returns
+    -------
+    ClaimsTable
+        The rows kept, in their given order.
+
     Examples
     --------
     >>> t = claims_table("contact")

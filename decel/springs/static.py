@@ -63,6 +63,23 @@ def _z(z):
 def force(z, *, k: float, l0: float, l1: float):
     """Total vertical spring force ``f(z)`` [N] on the payload at relative position ``z`` [m].
 
+    Parameters
+    ----------
+    z : float or array_like
+        Payload position relative to the container [m], finite (up positive).
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0.
+
+    Returns
+    -------
+    numpy.float64 or numpy.ndarray
+        ``f(z)`` [N] (up positive), a scalar for scalar ``z``, else an array of the shape
+        of ``z``.
+
     Examples
     --------
     >>> round(float(force(0.01, k=740.0, l0=0.09, l1=0.09)), 6)
@@ -79,6 +96,27 @@ def force_derivative(z, *, k: float, l0: float, l1: float):
     """``f'(z)`` [N/m]; ``-f'(z_eq)`` is the linear stiffness of the suspension.
 
     ``f'(z) = -4 k (1 - l0 l1^2 / s^3)`` with ``s = sqrt(z^2 + l1^2)``.
+
+    Parameters
+    ----------
+    z : float or array_like
+        Payload position relative to the container [m], finite.
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0.
+
+    Returns
+    -------
+    numpy.float64 or numpy.ndarray
+        ``df/dz`` [N/m], a scalar for scalar ``z``, else an array of the shape of ``z``.
+
+    Examples
+    --------
+    >>> round(float(force_derivative(0.0, k=1200.0, l0=0.09, l1=0.1)), 6)   # -4 k (1 - l0/l1)
+    -480.0
     """
     k, l0, l1 = _check_geometry(k, l0, l1)
     z = _z(z)
@@ -90,7 +128,30 @@ def force_derivative(z, *, k: float, l0: float, l1: float):
 
 
 def potential(z, *, k: float, l0: float, l1: float):
-    """Spring potential ``V(z)`` [J], zero at ``z = 0``, with ``f = -dV/dz``."""
+    """Spring potential ``V(z)`` [J], zero at ``z = 0``, with ``f = -dV/dz``.
+
+    Parameters
+    ----------
+    z : float or array_like
+        Payload position relative to the container [m], finite.
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0.
+
+    Returns
+    -------
+    numpy.float64 or numpy.ndarray
+        ``V(z) = 2 k (sqrt(z^2 + l1^2) - l0)^2 - 2 k (l1 - l0)^2`` [J], a scalar for scalar
+        ``z``, else an array of the shape of ``z``.
+
+    Examples
+    --------
+    >>> round(float(potential(0.01, k=740.0, l0=0.09, l1=0.09)) * 1e3, 6)   # mJ
+    0.453992
+    """
     k, l0, l1 = _check_geometry(k, l0, l1)
     z = _z(z)
     s = np.sqrt(z * z + l1 * l1)
@@ -120,6 +181,22 @@ def force_series_coefficients(*, k: float, l0: float, l1: float, order: int) -> 
     ``c_j`` has unit [N/m^j]; only odd ``j`` are non-zero:
     ``c_1 = -4 k (1 - l0/l1)``, ``c_(2n+1) = 4 k l0 binom(-1/2, n) / l1^(2n+1)`` (n >= 1).
 
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0.
+    order : int
+        Highest power of ``z`` [-], an integer >= 1.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``c_0, ..., c_order``, length ``order + 1``; ``c_j`` in [N/m^j].
+
     Examples
     --------
     >>> c = force_series_coefficients(k=1.0, l0=1.0, l1=1.0, order=7)
@@ -145,6 +222,25 @@ def quartic_coefficients(*, k: float, m: float, l0: float, l1: float, g: float =
     ``z^4 + (mg/2k) z^3 + (m^2 g^2/16k^2 + l1^2 - l0^2) z^2 + (mg l1^2/2k) z + m^2 g^2 l1^2/16k^2``,
     the square of ``f(z) = +m g`` (see :func:`decel.symbolic.springs.quartic_coefficients`).
 
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0 (``l1 < l0`` is not rejected here).
+    g : float, optional
+        Gravitational acceleration [m/s^2], > 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        The 5 coefficients, highest power first; the coefficient of ``z^j`` is in
+        [m^(4-j)] (the leading one is 1 [-]).
+
     Examples
     --------
     >>> [round(float(x), 6) for x in quartic_coefficients(k=2.0, m=1.0, l0=1.0, l1=1.0, g=4.0)]
@@ -165,7 +261,21 @@ def equilibrium(*, k: float, m: float, l0: float, l1: float, g: float = G) -> fl
 
     Parameters
     ----------
-    k [N/m], m [kg], l0 [m], l1 [m] (>= l0), g [m/s^2].
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0.
+    g : float, optional
+        Gravitational acceleration [m/s^2], > 0.
+
+    Returns
+    -------
+    float
+        ``z_eq`` [m], below ``-m g / (4 k)``.
 
     Raises
     ------
@@ -174,6 +284,9 @@ def equilibrium(*, k: float, m: float, l0: float, l1: float, g: float = G) -> fl
         at ``z = 0``, which is unstable, and ``f = m g`` can have several roots (one below
         ``-sqrt(l0^2 - l1^2)``, up to two above ``z = 0``); the paper's "unique negative
         equilibrium" needs ``l1 >= l0``, where ``f`` is monotone.
+    RuntimeError
+        if the polished root does not satisfy ``f(z) = m g`` to a relative ``1e-9`` or is not
+        below ``-m g/(4k)``.
 
     Examples
     --------
@@ -208,6 +321,24 @@ def equilibrium(*, k: float, m: float, l0: float, l1: float, g: float = G) -> fl
 def linear_stiffness(*, k: float, m: float, l0: float, l1: float, g: float = G) -> float:
     """Linear stiffness ``-f'(z_eq)`` [N/m] of the loaded suspension (not ``k``).
 
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0 (as :func:`equilibrium`).
+    g : float, optional
+        Gravitational acceleration [m/s^2], > 0.
+
+    Returns
+    -------
+    float
+        ``-f'(z_eq)`` [N/m], with ``z_eq`` from :func:`equilibrium`.
+
     Examples
     --------
     >>> round(linear_stiffness(k=1200.0, m=0.5, l0=0.09, l1=0.09), 2)
@@ -223,6 +354,24 @@ def equilibrium_printed(*, k: float, m: float, l0: float, l1: float, g: float = 
     ``-(m g/4k) (1 + sqrt(1 - 4 k^2 (l1^2 - l0^2)/(m^2 g^2)))``. Returned as a complex number
     because with pretension the root is usually imaginary; for ``l1 = l0`` it is
     ``-m g/(2k)``, about ten times too small in magnitude. Use :func:`equilibrium`.
+
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0 (``l1 < l0`` is not rejected here).
+    g : float, optional
+        Gravitational acceleration [m/s^2], > 0.
+
+    Returns
+    -------
+    complex
+        The printed ``z_eq`` [m] (principal square root).
 
     Examples
     --------
@@ -241,6 +390,26 @@ def equilibrium_small_limits(*, k: float, m: float, l0: float, l1: float,
     ``linear = -m g / (4 k (1 - l0/l1))`` (the limit with pretension; ``-inf`` for
     ``l1 = l0``, where the linear stiffness vanishes) and ``cubic = -(m g / k3)^(1/3)``,
     ``k3 = 2 k l0/l1^3``, which is ``-(m g l0^2/(2k))^(1/3)`` for ``l1 = l0``.
+
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0 (ValueError otherwise).
+    g : float, optional
+        Gravitational acceleration [m/s^2], > 0.
+
+    Returns
+    -------
+    linear : float
+        Linear small-load limit [m] (``-inf`` for ``l1 = l0``).
+    cubic : float
+        Cubic small-load limit [m].
 
     Examples
     --------

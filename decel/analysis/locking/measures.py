@@ -107,6 +107,29 @@ def correlation(t, a, b, *, t0: float | None = None, t1: float | None = None) ->
     own.
     A series that is constant in the window has no phase: ValueError.
 
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], at least 3, finite and non-decreasing.
+    a, b : array_like
+        The two series sampled at ``t`` (each in its own unit, e.g. [m/s^2] or [m]).
+    t0, t1 : float or None, optional
+        Start and end of the window [s], ``t1 > t0``; None (default) for the first and the
+        last sample time. The series are interpolated linearly at both ends.
+
+    Returns
+    -------
+    float
+        The correlation coefficient [-], in [-1, 1].
+
+    Raises
+    ------
+    ValueError
+        If ``t`` has fewer than 3 samples, is not finite or decreases somewhere, if a series
+        has another length or is not finite (a failed drop has NaN series), or if ``t0`` or
+        ``t1`` is not finite, ``t1 <= t0`` or the window holds fewer than 3 samples.
+        Also if ``a`` or ``b`` is constant over the window.
+
     Examples
     --------
     >>> import numpy as np
@@ -139,6 +162,29 @@ def ridge_time(t, a, *, t0: float | None = None, t1: float | None = None) -> flo
     neighbours when they are distinct in time and inside the window (the vertex then lies
     between them); at a window edge or an event (a repeated time) the sample time is kept.
 
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], at least 3, finite and non-decreasing.
+    a : array_like
+        The series sampled at ``t`` (any unit, e.g. an acceleration [m/s^2]).
+    t0, t1 : float or None, optional
+        Start and end of the window [s], ``t1 > t0``; None (default) for the first and the
+        last sample time.
+
+    Returns
+    -------
+    float
+        Time [s] of the largest sample of ``a`` in the window, refined by the parabola's
+        vertex as above (kept within the two neighbours).
+
+    Raises
+    ------
+    ValueError
+        If ``t`` has fewer than 3 samples, is not finite or decreases somewhere, if a series
+        has another length or is not finite (a failed drop has NaN series), or if ``t0`` or
+        ``t1`` is not finite, ``t1 <= t0`` or the window holds fewer than 3 samples.
+
     Examples
     --------
     >>> import numpy as np
@@ -167,6 +213,28 @@ def first_contact(t, Z, *, L0: float) -> tuple[float, float]:
     [m]: the first stretch of samples with ``Z <= L0`` [m], its ends placed where the straight
     line between neighbouring samples crosses ``L0`` (``t[0]`` if it starts in contact,
     ``t[-1]`` if it never lifts off).
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], at least 3, finite and non-decreasing.
+    Z : array_like
+        Container height sampled at ``t`` [m].
+    L0 : float
+        Height of the container's centre above its lowest point [m], > 0: contact while
+        ``Z <= L0``.
+
+    Returns
+    -------
+    tuple of float
+        ``(start, end)`` of the first contact [s].
+
+    Raises
+    ------
+    ValueError
+        If ``Z`` never reaches ``L0`` (no contact), if ``L0`` is not > 0, or for bad samples
+        (``t`` with fewer than 3 samples, not finite or decreasing; ``Z`` of another length
+        or not finite).
 
     Examples
     --------
@@ -199,6 +267,26 @@ def first_oscillation(t, z) -> float | None:
     A minimum counts once ``z`` has risen ``Z_RESOLUTION`` above it, a maximum once ``z`` has
     fallen ``Z_RESOLUTION`` below it, so round-off and the payload's nanometre twitch at
     impact are not taken for swings; the maximum's time is refined by :func:`ridge_time`.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], at least 3, finite and non-decreasing.
+    z : array_like
+        Payload position relative to the container sampled at ``t`` [m].
+
+    Returns
+    -------
+    float or None
+        Time [s] of the first maximum of ``z`` after its first minimum (both by the
+        ``Z_RESOLUTION`` rule above); None if no such minimum or maximum is reached by the
+        last sample.
+
+    Raises
+    ------
+    ValueError
+        For bad samples (``t`` with fewer than 3 samples, not finite or decreasing; ``z`` of
+        another length or not finite).
 
     Examples
     --------

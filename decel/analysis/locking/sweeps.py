@@ -37,6 +37,26 @@ class Locking:
     ``Z`` and ``Z + z`` [-]; window_end : end of the first oscillation [s]; complete : the
     payload completed its first relative oscillation (else the window is the whole run, or
     the first contact if the payload never moved relative to the container).
+
+    Attributes
+    ----------
+    ridge_container : float
+        ``t_c`` [s]: time of the largest container acceleration ``Z''`` in its first contact.
+    ridge_payload : float
+        ``t_p`` [s]: time of the largest payload acceleration ``Z'' + z''`` in the window
+        ``[t[0], window_end]``.
+    ridge_offset : float
+        ``t_p - t_c`` [s].
+    acceleration_correlation : float
+        Zero-lag correlation of ``Z''`` and ``Z'' + z''`` over the window [-], in [-1, 1].
+    position_correlation : float
+        Zero-lag correlation of ``Z`` and ``Z + z`` over the window [-], in [-1, 1].
+    window_end : float
+        End of the window [s]: the end of the payload's first oscillation if ``complete``,
+        else the last sample time, or the end of the first contact if the payload never
+        moved.
+    complete : bool
+        Whether the payload completed its first relative oscillation in the run.
     """
 
     ridge_container: float
@@ -69,6 +89,24 @@ def _measure(t, Z, z, Zdd, pa, *, L0: float) -> Locking:
 def drop_locking(result) -> Locking:
     """The measures of one :class:`~decel.solvers.drop.DropResult` (with a payload), on its samples.
 
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop with a payload (:func:`decel.simulate`); its ``t`` [s], ``Z``,
+        ``z`` [m], ``Zddot``, ``payload_acceleration`` [m/s^2] and ``params.L0`` [m] are
+        read.
+
+    Returns
+    -------
+    Locking
+        The measures (times in [s], correlations [-]).
+
+    Raises
+    ------
+    ValueError
+        If the drop has no payload, or the container never touches the ground in the run,
+        or a measure is undefined on it (see :mod:`decel.analysis.locking.measures`).
+
     Examples
     --------
     >>> import decel
@@ -86,6 +124,27 @@ def drop_locking(result) -> Locking:
 def sweep_locking(s) -> dict[str, np.ndarray]:
     """The measures at every point of a :class:`~decel.sweep.SweepResult` made with
     ``t_eval`` (grid-shaped arrays keyed as the fields of :class:`Locking`; times in s).
+
+    Parameters
+    ----------
+    s : SweepResult
+        A sweep (:func:`decel.sweep`) made with ``t_eval`` [s], every drop successful; its
+        series ``Z``, ``z`` [m], ``Zddot``, ``payload_acceleration`` [m/s^2] and each grid
+        point's ``L0`` [m] are read.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        One read-only array of shape ``s.shape`` per field of :class:`Locking`:
+        ``ridge_container``, ``ridge_payload``, ``ridge_offset``, ``window_end`` [s],
+        ``acceleration_correlation``, ``position_correlation`` [-] (float) and
+        ``complete`` (bool).
+
+    Raises
+    ------
+    ValueError
+        If the sweep has no series (made without ``t_eval``), a grid point's drop failed, or
+        a measure is undefined at a grid point (see :mod:`decel.analysis.locking.measures`).
 
     Examples
     --------

@@ -19,7 +19,14 @@ CHAPTERS = (part1, concrete, energy_balance, phase_locking, ground_types)
 
 
 def all_claims() -> list[Claim]:
-    """Every claim of the ledger, in the order of the paper."""
+    """Every claim of the ledger, in the order of the paper.
+
+    Returns
+    -------
+    list of Claim
+        The ``claims()`` of each module of ``CHAPTERS``, joined in that order (nothing is
+        evaluated).
+    """
     return [c for chapter in CHAPTERS for c in chapter.claims()]
 
 

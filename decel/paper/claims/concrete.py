@@ -63,7 +63,21 @@ _COUNT_RTOL = 0.05  # agreement asked of a printed count: exact to the half osci
 
 
 class Stages(NamedTuple):
-    """Boundaries [s] of the two dissipation stages of one impact cycle."""
+    """Boundaries [s] of the two dissipation stages of one impact cycle.
+
+    Attributes
+    ----------
+    touch : float
+        Start of stage 1, the touch-down [s].
+    lift : float
+        End of stage 1 and start of stage 2, the lift-off [s].
+    end : float
+        End of stage 2 [s].
+    stage1 : float
+        Duration of stage 1, ``lift - touch`` [s] (property).
+    stage2 : float
+        Duration of stage 2, ``end - lift`` [s] (property).
+    """
     touch: float  # start of stage 1 (touch-down)
     lift: float  # end of stage 1, start of stage 2 (lift-off)
     end: float  # end of stage 2
@@ -81,7 +95,19 @@ class Stages(NamedTuple):
 
 def rest_time(result: DropResult) -> float | None:
     """Time [s] from which the container rests: the last segment is in contact with both
-    bodies stuck (``sZ = sz = 0``) and no event ends it; None if the run ends otherwise."""
+    bodies stuck (``sZ = sz = 0``) and no event ends it; None if the run ends otherwise.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); only the mode of its last segment and
+        ``params.payload`` are read (without a payload only the container must stick).
+
+    Returns
+    -------
+    float or None
+        Start ``t0`` of the last segment [s] if the container rests there, else None.
+    """
     last = result.segments[-1]
     m = last.mode
     if m.contact and m.sZ == 0 and (m.sz == 0 or not result.params.payload):
@@ -95,6 +121,23 @@ def complete_run(variant: str, max_step: float = np.inf) -> DropResult:
     Simulated to :data:`T_REST_MAX` [s] with ``max_step`` [s] (a finite one gives dense
     samples for plots); after :func:`rest_time` it only repeats the rest state. Raises
     ``RuntimeError`` if the container has not come to rest by then.
+
+    Parameters
+    ----------
+    variant : str
+        The model variant, ``"consistent"`` or ``"paper"``.
+    max_step : float, optional
+        Largest solver step [s], > 0; default ``inf`` (no bound).
+
+    Returns
+    -------
+    DropResult
+        The drop from t = 0 to ``T_REST_MAX`` = 10 s (cached per process and arguments).
+
+    Raises
+    ------
+    RuntimeError
+        If the container does not rest by ``T_REST_MAX`` (:func:`rest_time` is None).
 
     Examples
     --------
@@ -111,7 +154,20 @@ def complete_run(variant: str, max_step: float = np.inf) -> DropResult:
 def dissipation_groups(result: DropResult) -> dict[str, np.ndarray]:
     """Cumulative dissipated work [J] of the ``"impact deformation"`` channels
     (:data:`IMPACT_CHANNELS`) and of the ``"regular friction"`` channels
-    (:data:`FRICTION_CHANNELS`) on the run's time axis."""
+    (:data:`FRICTION_CHANNELS`) on the run's time axis.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); its ``energy`` arrays [J] are read.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``"impact deformation"`` (Stokes + Rayleigh + ground Coulomb) and ``"regular
+        friction"`` (payload viscous + payload Coulomb + air): cumulative work [J] on
+        ``result.t``.
+    """
     E = result.energy
     return {
         "impact deformation": sum(np.asarray(E[k]) for k in IMPACT_CHANNELS),
@@ -137,6 +193,26 @@ def stages(result: DropResult, *, fraction: float = STAGE2_FRACTION) -> Stages:
     lift-off. Stage 2: from that lift-off until the regular-friction channels have done
     ``fraction`` (in (0, 1]) of the dissipation they do before the next touch-down (or the
     end of the run); zero length if they dissipate nothing.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`), e.g. :func:`complete_run`.
+    fraction : float, optional
+        Share [-] of the regular friction's dissipation before the next touch-down that
+        ends stage 2, in (0, 1]; default :data:`STAGE2_FRACTION` = 0.9.
+
+    Returns
+    -------
+    Stages
+        The touch-down, lift-off and end of stage 2 [s]; stage 2 ends between samples by
+        linear interpolation of the cumulative work.
+
+    Raises
+    ------
+    ValueError
+        If ``fraction`` is not in (0, 1], or the container never touches the ground, or
+        does not lift off after its first touch-down.
 
     Examples
     --------
@@ -170,7 +246,23 @@ def stages(result: DropResult, *, fraction: float = STAGE2_FRACTION) -> Stages:
 
 
 def bounces_until_rest(variant: str) -> int:
-    """Lift-offs of the container from the impact until it rests (:func:`complete_run`)."""
+    """Lift-offs of the container from the impact until it rests (:func:`complete_run`).
+
+    Parameters
+    ----------
+    variant : str
+        The model variant, ``"consistent"`` or ``"paper"``.
+
+    Returns
+    -------
+    int
+        Number of ``lift`` events [-] (:func:`decel.analysis.phases.bounces`).
+
+    Raises
+    ------
+    RuntimeError
+        If the container does not rest by ``T_REST_MAX`` (:func:`complete_run`).
+    """
     return bounces(complete_run(variant))
 
 
@@ -181,13 +273,54 @@ def oscillations_until_rest(variant: str, *, min_amplitude: float = SWING_MIN) -
     :func:`decel.analysis.phases.payload_oscillations` counts every sign change of ``z'``, including
     the nanometre twitches of a payload that is released and caught again by its Coulomb
     friction at each later touch-down; the travel threshold leaves those out.
+
+    Parameters
+    ----------
+    variant : str
+        The model variant, ``"consistent"`` or ``"paper"``.
+    min_amplitude : float, optional
+        Smallest travel ``|dz|`` of a counted half oscillation [m], >= 0; default
+        :data:`SWING_MIN` = 1 mm.
+
+    Returns
+    -------
+    float
+        Full oscillations [-], a multiple of 0.5.
+
+    Raises
+    ------
+    RuntimeError
+        If the container does not rest by ``T_REST_MAX`` (:func:`complete_run`).
+    ValueError
+        If ``min_amplitude`` is negative.
     """
     return swings(complete_run(variant), min_amplitude=min_amplitude) / 2.0
 
 
 def swings(result: DropResult, *, min_amplitude: float) -> int:
     """Half oscillations of the payload (between consecutive turning points of ``z``, and
-    from the start to the first) whose travel ``|dz|`` is at least ``min_amplitude`` [m]."""
+    from the start to the first) whose travel ``|dz|`` is at least ``min_amplitude`` [m].
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); its ``t`` [s], ``z`` [m] and ``zdot``
+        [m/s] are read. The turning points are the sign changes of ``z'``
+        (:func:`decel.analysis.phases.crossings`), ``z`` there is interpolated linearly.
+    min_amplitude : float
+        Smallest travel counted [m], >= 0.
+
+    Returns
+    -------
+    int
+        Number of half oscillations [-] with a travel of at least ``min_amplitude``; 0 if
+        ``z'`` never changes sign.
+
+    Raises
+    ------
+    ValueError
+        If ``min_amplitude`` is negative.
+    """
     if not min_amplitude >= 0.0:
         raise ValueError(f"min_amplitude [m] = {min_amplitude!r}: must be >= 0")
     t = result.t
@@ -203,7 +336,29 @@ def swings(result: DropResult, *, min_amplitude: float) -> int:
 def opposition(result: DropResult, *, t0: float, t1: float, n: int = 4001) -> float:
     """Correlation coefficient [-] of ``Z - mean(Z)`` and ``z - mean(z)`` over ``[t0, t1]``
     [s], on ``n`` uniform samples (linear interpolation of the run): -1 is exact opposition
-    of phase, +1 exact agreement. Needs dense samples (run with a small ``max_step``)."""
+    of phase, +1 exact agreement. Needs dense samples (run with a small ``max_step``).
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`decel.simulate`); its ``t`` [s], ``Z`` and ``z`` [m] are
+        read.
+    t0, t1 : float
+        Start and end of the window [s], ``t1 > t0``.
+    n : int, optional
+        Number of uniform samples on ``[t0, t1]`` [-]; default 4001.
+
+    Returns
+    -------
+    float
+        The (unweighted) Pearson correlation coefficient of ``Z`` and ``z`` [-], in
+        [-1, 1].
+
+    Raises
+    ------
+    ValueError
+        If ``t1 <= t0``, or ``Z`` or ``z`` is constant over the window.
+    """
     if not t1 > t0:
         raise ValueError(f"t1 [s] = {t1!r}: must be > t0 = {t0!r}")
     tt = np.linspace(t0, t1, n)
@@ -217,7 +372,15 @@ def opposition(result: DropResult, *, t0: float, t1: float, n: int = 4001) -> fl
 
 def claims() -> list[Claim]:
     """The four statements of the module docstring, each for both variants (consistent
-    first, then ``-paper``)."""
+    first, then ``-paper``).
+
+    Returns
+    -------
+    list of Claim
+        Eight claims (chapter ``"concrete"``): stage 1 and stage 2 durations [ms], bounces
+        and full oscillations [-] until rest, each followed by its ``-paper`` twin. Nothing
+        is computed until a claim is evaluated.
+    """
     where = 'text after Fig. "theoryexp3concrete2"'
     out = []
     for variant, suffix in (("consistent", ""), ("paper", "-paper")):

@@ -59,13 +59,40 @@ _PCT = 100.0  # fraction -> per cent [%]
 
 @cache
 def run(preset: str = "energy-balance", variant: str = "consistent"):
-    """The drop behind the claims: ``preset`` up to ``HORIZON`` with steps <= ``MAX_STEP``."""
+    """The drop behind the claims: ``preset`` up to ``HORIZON`` with steps <= ``MAX_STEP``.
+
+    Parameters
+    ----------
+    preset : str, optional
+        A preset name of ``decel.presets``; default ``"energy-balance"``.
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    DropResult
+        The drop from t = 0 to ``HORIZON`` = 0.5 s, steps of at most ``MAX_STEP`` = 0.05 ms
+        (cached per process and arguments).
+    """
     return simulate(presets[preset], t_end=HORIZON, variant=variant, max_step=MAX_STEP)
 
 
 def first_bounce(r) -> tuple[float, float, float]:
     """``(t_impact, t_lift, t_touch2)`` [s]: first contact, first lift-off, the next
-    touchdown (or the end of ``r``)."""
+    touchdown (or the end of ``r``).
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+
+    Returns
+    -------
+    tuple of float
+        ``t_impact`` [s] (0 for a run that starts in contact, else the first touchdown),
+        ``t_lift`` [s] (the first lift-off after it, or the end of ``r``) and ``t_touch2``
+        [s] (the next touchdown after ``t_lift``, or the end of ``r``).
+    """
     touches = [e.t for e in r.events if e.kind == "touch"]
     t_imp = 0.0 if r.params.gap == 0.0 else touches[0]
     lifts = [e.t for e in r.events if e.kind == "lift" and e.t > t_imp]
@@ -82,7 +109,20 @@ def _rates(r):
 
 def stage1_end(r) -> float:
     """End of stage 1 [s after impact]: the last time of the first bounce at which the
-    ground channels' dissipation rate exceeds the payload channels'."""
+    ground channels' dissipation rate exceeds the payload channels'.
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+
+    Returns
+    -------
+    float
+        The last sample time in ``[t_impact, t_touch2)`` (:func:`first_bounce`) at which
+        the ground channels' power [W] exceeds the payload channels'
+        (:func:`decel.analysis.dissipation.dissipation_rates`), minus ``t_impact`` [s].
+    """
     t_imp, _, t2 = first_bounce(r)
     ground, payload = _rates(r)
     sel = (r.t >= t_imp) & (r.t < t2) & (ground > payload)
@@ -95,7 +135,21 @@ def _sum(r, keys):
 
 def ground_share(r, window: float = STAGE1_WINDOW) -> float:
     """Share [-] of the ground channels in the energy dissipated in the first ``window``
-    [s] after impact."""
+    [s] after impact.
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+    window : float, optional
+        Length of the span after the impact [s]; default ``STAGE1_WINDOW`` = 0.015 s.
+
+    Returns
+    -------
+    float
+        Ground channels' dissipated work over all dissipated work [-] at
+        ``t_impact + window`` (linear interpolation); 0 if nothing is dissipated by then.
+    """
     t_imp = first_bounce(r)[0]
     t = t_imp + window
     d = float(np.interp(t, r.t, r.energy["dissipated"]))
@@ -104,7 +158,22 @@ def ground_share(r, window: float = STAGE1_WINDOW) -> float:
 
 def stage2_duration(r, fraction: float = STAGE2_FRACTION) -> float:
     """Stage-2 duration [s]: from the end of stage 1 until ``fraction`` of the energy
-    dissipated between then and the end of ``r`` has been dissipated (0 if none is)."""
+    dissipated between then and the end of ``r`` has been dissipated (0 if none is).
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+    fraction : float, optional
+        Share [-] of that energy that ends stage 2; default ``STAGE2_FRACTION`` = 0.9
+        (``EFOLD_FRACTION`` = 1 - 1/e for the e-folding reading).
+
+    Returns
+    -------
+    float
+        Duration [s], the end placed by linear interpolation of the dissipated work; 0 if
+        less than 1e-9 of the initial total energy is dissipated after stage 1.
+    """
     t_imp = first_bounce(r)[0]
     t1 = t_imp + stage1_end(r)
     D = r.energy["dissipated"]
@@ -120,7 +189,20 @@ def stage2_duration(r, fraction: float = STAGE2_FRACTION) -> float:
 
 def stage2_payload_share(r) -> float:
     """Share [-] of the payload channels in the energy dissipated from the end of stage 1
-    to the end of ``r`` (0 if nothing is dissipated)."""
+    to the end of ``r`` (0 if nothing is dissipated).
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+
+    Returns
+    -------
+    float
+        Payload channels' dissipated work over all dissipated work [-] from the end of
+        stage 1 (:func:`stage1_end`) to the end of ``r``; 0 if less than 1e-9 of the
+        initial total energy is dissipated there.
+    """
     t1 = first_bounce(r)[0] + stage1_end(r)
     D, P = r.energy["dissipated"], _sum(r, PAYLOAD_KEYS)
     dD = float(D[-1] - np.interp(t1, r.t, D))
@@ -136,7 +218,25 @@ def _in_bounce(r):
 
 def peak_time(r, body: str = "container", *, whole: bool = False) -> float:
     """Time [s after impact] of the largest ``|Z''|`` (``body="container"``) or
-    ``|Z'' + z''|`` (``"payload"``) in the first bounce (``whole``: in all of ``r``)."""
+    ``|Z'' + z''|`` (``"payload"``) in the first bounce (``whole``: in all of ``r``).
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+    body : str, optional
+        ``"container"`` (default) for ``|Z''|``; any other value (``"payload"``) takes the
+        payload's ``|Z'' + z''|``.
+    whole : bool, optional
+        If True, search from the impact to the end of ``r`` instead of the first bounce
+        (:func:`first_bounce`); default False.
+
+    Returns
+    -------
+    float
+        Time [s] of the sample with the largest absolute acceleration [m/s^2], minus
+        ``t_impact``.
+    """
     sel, t_imp = _in_bounce(r)
     if whole:
         sel = r.t >= t_imp
@@ -145,14 +245,39 @@ def peak_time(r, body: str = "container", *, whole: bool = False) -> float:
 
 
 def kinetic_min_time(r) -> float:
-    """Time [s after impact] of the lowest total kinetic energy in the first bounce."""
+    """Time [s after impact] of the lowest total kinetic energy in the first bounce.
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+
+    Returns
+    -------
+    float
+        Time [s] of the sample with the lowest ``energy["kinetic"]`` [J] in
+        ``[t_impact, t_touch2)`` (:func:`first_bounce`), minus ``t_impact``.
+    """
     sel, t_imp = _in_bounce(r)
     return float(r.t[np.argmin(np.where(sel, r.energy["kinetic"], np.inf))]) - t_imp
 
 
 def potential_max_time(r) -> float:
     """Time [s after impact] of the highest potential energy (gravity + springs + shell)
-    in the first bounce."""
+    in the first bounce.
+
+    Parameters
+    ----------
+    r : DropResult
+        A computed drop, e.g. :func:`run`.
+
+    Returns
+    -------
+    float
+        Time [s] of the sample with the highest ``energy["gravity"] + energy["springs"] +
+        energy["shell"]`` [J] in ``[t_impact, t_touch2)`` (:func:`first_bounce`), minus
+        ``t_impact``.
+    """
     sel, t_imp = _in_bounce(r)
     E = r.energy
     pot = E["gravity"] + E["springs"] + E["shell"]
@@ -246,6 +371,14 @@ def _empty_claims() -> list[Claim]:
 def claims() -> list[Claim]:
     """The chapter's claims: the energy-balance example in both variants, then the empty
     container of Fig. "justsphere".
+
+    Returns
+    -------
+    list of Claim
+        Twenty claims (chapter ``CHAPTER``): nine for the preset ``"energy-balance"`` in the
+        consistent variant, the same nine for the paper variant (ids ending ``-paper``),
+        then two for ``"empty-concrete"``; times in [ms], shares in [%]. Nothing is computed
+        until a claim is evaluated.
 
     Examples
     --------
