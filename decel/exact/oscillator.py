@@ -65,6 +65,24 @@ def shell_potential(Z: float, *, a: float, b: float, c: float, e_c: float) -> fl
     critical ``e_c`` of :func:`decel.contact.critical_deflection` it equals
     :func:`decel.contact.energy`. a [N/m^(1/2)], b [N/m^2], c [N] as in :mod:`decel.contact`.
 
+    Parameters
+    ----------
+    Z : float
+        Deflection [m], finite, either sign.
+    a : float
+        Coefficient of the phase-I ``sqrt(Z)`` force [N/m^(1/2)], >= 0.
+    b : float
+        Coefficient of the phase-I ``Z^2`` force [N/m^2], >= 0.
+    c : float
+        Constant force of phase II [N], >= 0.
+    e_c : float
+        Deflection of the phase I -> II switch [m], > 0.
+
+    Returns
+    -------
+    float
+        ``U(|Z|)`` [J], evaluated at the module's default precision ``DPS``.
+
     Examples
     --------
     >>> shell_potential(-0.01, a=1.0, b=0.0, c=0.0, e_c=1.0) == shell_potential(0.01, a=1.0,
@@ -140,8 +158,28 @@ def period(Z0: float, *, a: float, b: float, c: float, e_c: float, m: float,
 
     Parameters
     ----------
-    Z0 : release deflection [m], non-zero (sign irrelevant). a [N/m^(1/2)], b [N/m^2], c [N],
-    e_c : critical deflection [m], m : mass [kg], method : "exact" or "quad", dps : [digits].
+    Z0 : float
+        Release deflection [m], finite and non-zero (sign irrelevant).
+    a : float
+        Coefficient of the phase-I ``sqrt(Z)`` force [N/m^(1/2)], >= 0; must be > 0 unless
+        ``b > 0`` and ``|Z0| <= e_c``.
+    b : float
+        Coefficient of the phase-I ``Z^2`` force [N/m^2], >= 0.
+    c : float
+        Constant force of phase II [N], >= 0.
+    e_c : float
+        Critical deflection [m], > 0.
+    m : float
+        Mass [kg], > 0.
+    method : {"exact", "quad"}, optional
+        Exact phase-I/phase-II forms or :func:`time_quad` (above).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        Period ``T`` [s].
 
     Examples
     --------
@@ -175,8 +213,28 @@ def oscillation(Z0: float, *, a: float, b: float, c: float, e_c: float, m: float
 
     Parameters
     ----------
-    Z0 : release deflection [m] (non-zero, either sign). a [N/m^(1/2)], b [N/m^2], c [N],
-    e_c [m], m [kg] as :func:`period`. t : times [s] (scalar or array). dps : [digits].
+    Z0 : float
+        Release deflection [m], finite and non-zero, either sign.
+    a : float
+        Coefficient of the phase-I ``sqrt(Z)`` force [N/m^(1/2)], >= 0; must be > 0 unless
+        ``b > 0`` and ``|Z0| <= e_c`` (as :func:`period`).
+    b : float
+        Coefficient of the phase-I ``Z^2`` force [N/m^2], >= 0.
+    c : float
+        Constant force of phase II [N], >= 0.
+    e_c : float
+        Critical deflection [m], > 0.
+    m : float
+        Mass [kg], > 0.
+    t : float or array_like
+        Times [s] since the release, finite (any sign; reduced modulo the period).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    numpy.ndarray or numpy.float64
+        ``Z(t)`` [m], of the shape of ``t`` (a scalar for scalar ``t``).
 
     Examples
     --------

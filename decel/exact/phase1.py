@@ -107,8 +107,22 @@ def phase1_max_deflection(*, a: float, b: float, m: float, V0: float, dps: int =
 
     Parameters
     ----------
-    a : [N/m^(1/2)] >= 0; b : [N/m^2] >= 0 (not both 0); m : mass [kg]; V0 : impact speed [m/s]
-        (sign ignored); dps : mpmath working precision [digits].
+    a : float
+        Coefficient of ``sqrt(Z)`` in the phase-I force [N/m^(1/2)], >= 0.
+    b : float
+        Coefficient of ``Z^2`` in the phase-I force [N/m^2], >= 0 (not both ``a`` and ``b``
+        zero).
+    m : float
+        Mass [kg], > 0.
+    V0 : float
+        Impact speed [m/s], finite and non-zero (sign ignored).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        ``Z_max`` [m].
 
     Examples
     --------
@@ -144,9 +158,24 @@ def phase1_time(Z: float, *, a: float, b: float, m: float, V0: float, dps: int =
 
     Parameters
     ----------
-    Z : deflection [m], ``0 <= Z <= Z_max`` (:func:`phase1_max_deflection`).
-    a, b, m, V0 : [N/m^(1/2)], [N/m^2], [kg], impact speed [m/s] (sign ignored).
-    dps : mpmath working precision [digits].
+    Z : float
+        Deflection [m], ``0 <= Z <= Z_max`` (:func:`phase1_max_deflection`).
+    a : float
+        Coefficient of ``sqrt(Z)`` in the phase-I force [N/m^(1/2)], >= 0.
+    b : float
+        Coefficient of ``Z^2`` in the phase-I force [N/m^2], >= 0 (not both ``a`` and ``b``
+        zero).
+    m : float
+        Mass [kg], > 0.
+    V0 : float
+        Impact speed [m/s], finite and non-zero (sign ignored).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        Time ``t`` [s] from ``Z = 0`` to ``Z``, in ``[0, t(Z_max)]``.
 
     Examples
     --------
@@ -174,7 +203,23 @@ def phase1_time_printed(Z: float, *, a: float, b: float, m: float, V0: float,
 
     Parameters
     ----------
-    Z [m]; a [N/m^(1/2)] >= 0; b [N/m^2] > 0; m [kg]; V0 [m/s] (sign ignored); dps [digits].
+    Z : float
+        Deflection [m], ``0 <= Z < Q1^(-2/3)`` with the printed ``Q1`` (ValueError otherwise).
+    a : float
+        Coefficient of ``sqrt(Z)`` in the phase-I force [N/m^(1/2)], >= 0.
+    b : float
+        Coefficient of ``Z^2`` in the phase-I force [N/m^2], > 0.
+    m : float
+        Mass [kg], > 0.
+    V0 : float
+        Impact speed [m/s], finite and non-zero (sign ignored).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        ``sqrt(t^2)`` [s] of the printed form.
 
     Examples
     --------

@@ -86,8 +86,26 @@ def phase2_max_deflection(*, a: float, c: float, m: float, Zc: float, Vc: float,
                           dps: int = DPS) -> float:
     """Turning point [m] of phase II entered at ``Zc`` [m] with speed ``Vc`` [m/s].
 
-    Parameters: a [N/m^(1/2)] > 0, c [N] >= 0, m [kg], Zc [m] >= 0, Vc [m/s] (sign ignored),
-    dps [digits]. Returns the root of ``(8/3) a Z^(3/2) + c Z = E2`` (module docstring).
+    Parameters
+    ----------
+    a : float
+        Coefficient of the phase-I ``sqrt(Z)`` term [N/m^(1/2)], > 0 (phase II has
+        ``4 a sqrt(Z)``).
+    c : float
+        Constant force of phase II [N], >= 0.
+    m : float
+        Mass [kg], > 0.
+    Zc : float
+        Entry deflection [m], >= 0.
+    Vc : float
+        Entry speed [m/s], finite and non-zero (sign ignored).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        ``Z_max`` [m], the root of ``(8/3) a Z^(3/2) + c Z = E2`` (module docstring).
 
     Examples
     --------
@@ -110,8 +128,26 @@ def phase2_time(Z: float, *, a: float, c: float, m: float, Zc: float, Vc: float,
 
     Parameters
     ----------
-    Z : deflection [m], ``Zc <= Z <= Z_max`` (:func:`phase2_max_deflection`).
-    a [N/m^(1/2)] > 0, c [N] >= 0, m [kg], Zc [m] >= 0, Vc [m/s] (sign ignored), dps [digits].
+    Z : float
+        Deflection [m], ``Zc <= Z <= Z_max`` (:func:`phase2_max_deflection`).
+    a : float
+        Coefficient of the phase-I ``sqrt(Z)`` term [N/m^(1/2)], > 0 (phase II has
+        ``4 a sqrt(Z)``).
+    c : float
+        Constant force of phase II [N], >= 0.
+    m : float
+        Mass [kg], > 0.
+    Zc : float
+        Entry deflection [m], >= 0.
+    Vc : float
+        Entry speed [m/s], finite and non-zero (sign ignored).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        Time ``t`` [s] from ``Zc`` to ``Z``, >= 0.
 
     Examples
     --------
@@ -151,7 +187,31 @@ def phase2_time_printed(Z: float, *, a: float, c: float, m: float, Zc: float, Vc
     ``4 sqrt(m) (sqrt(-L(Z)) - sqrt(-L(Zc)))``, i.e. ``-L = ((t + C2)/(4 sqrt m))^2``. Its real part
     is ``+-`` :func:`phase2_time` (the printed ``+-``), its imaginary part ~ 0.
 
-    Parameters: as :func:`phase2_time`; reading : "literal" or "repaired". Returns a complex [s].
+    Parameters
+    ----------
+    Z : float
+        Deflection [m], ``Zc <= Z <= Z_max`` (:func:`phase2_max_deflection`).
+    a : float
+        Coefficient of the phase-I ``sqrt(Z)`` term [N/m^(1/2)], > 0.
+    c : float
+        Constant force of phase II [N], >= 0.
+    m : float
+        Mass [kg], > 0.
+    Zc : float
+        Entry deflection [m], >= 0.
+    Vc : float
+        Entry speed [m/s], finite and non-zero (sign ignored).
+    reading : {"literal", "repaired"}, optional
+        Which reading of the printed formula to evaluate (above).
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    complex
+        ``"repaired"``: a time [s] whose real part is ``+-`` :func:`phase2_time`.
+        ``"literal"``: the printed expression evaluated on SI values; not a time, its units
+        are inconsistent (above).
 
     Examples
     --------

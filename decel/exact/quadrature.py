@@ -52,9 +52,28 @@ def time_quad(Z: float, *, potential: Callable, m: float, Z0: float, V0: float,
 
     Parameters
     ----------
-    Z, Z0 : end and start deflections [m]. potential : callable ``U(z)`` [J] on mpmath numbers.
-    m : mass [kg]. V0 : speed at ``Z0`` [m/s] (sign ignored). Z_turn : turning point [m] or None.
-    breaks : kinks of ``U`` [m] (e.g. ``e_c``), split points of the quadrature. dps : [digits].
+    Z : float
+        End deflection [m], finite, ``Z0 <= Z`` (and ``Z <= Z_turn`` if given).
+    potential : callable
+        ``U(z)`` [J] of a deflection [m], evaluated on mpmath numbers.
+    m : float
+        Mass [kg], > 0.
+    Z0 : float
+        Start deflection [m], finite.
+    V0 : float
+        Speed at ``Z0`` [m/s], finite (sign ignored).
+    Z_turn : float or None, optional
+        Turning point [m] (where the kinetic term vanishes), or None for none.
+    breaks : sequence of float, optional
+        Kinks of ``U`` [m] (e.g. ``e_c``), split points of the quadrature; those outside
+        ``(Z0, Z)`` are ignored.
+    dps : int, optional
+        mpmath working precision [decimal digits], an integer >= 15.
+
+    Returns
+    -------
+    float
+        Time ``t`` [s] from ``Z0`` to ``Z``.
 
     Examples
     --------

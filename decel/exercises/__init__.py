@@ -43,12 +43,33 @@ def _registry() -> dict[str, Exercise]:
 
 
 def known() -> list[str]:
-    """Ids of every exercise with a checker."""
+    """Ids of every exercise with a checker.
+
+    Returns
+    -------
+    list of str
+        The exercise ids of every chapter of :data:`CHAPTERS`, sorted.
+    """
     return sorted(_registry())
 
 
 def check(exercise: str, value: float) -> Verdict:
     """Say whether ``value`` answers ``exercise`` (within its tolerance), with a hint if not.
+
+    Parameters
+    ----------
+    exercise : str
+        The exercise id (see :func:`known`), e.g. ``"concrete-ex1"``.
+    value : float
+        The proposed answer, finite, in the exercise's unit (``Exercise.unit``, named in the
+        verdict's message).
+
+    Returns
+    -------
+    Verdict
+        Correct if ``|value - answer| <= rtol |answer|`` with the exercise's relative
+        tolerance ``rtol`` [-]; its message repeats the value and, if it is not right, gives
+        the hint.
 
     Examples
     --------

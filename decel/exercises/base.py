@@ -10,7 +10,19 @@ __all__ = ["Exercise", "Verdict"]
 
 @dataclass(frozen=True)
 class Exercise:
-    """A numeric exercise: how to compute the answer, its unit, the tolerance and a hint."""
+    """A numeric exercise: how to compute the answer, its unit, the tolerance and a hint.
+
+    Attributes
+    ----------
+    answer : callable
+        Called without arguments, computes the answer, in ``unit``.
+    unit : str
+        Unit of the answer, e.g. ``"N/m"`` or ``"-"`` for a pure number.
+    rtol : float
+        Relative tolerance of a check [-].
+    hint : str
+        Shown when a checked value is not right.
+    """
 
     answer: Callable[[], float]
     unit: str
@@ -20,7 +32,17 @@ class Exercise:
 
 @dataclass(frozen=True)
 class Verdict:
-    """The outcome of :func:`check`; prints as one sentence."""
+    """The outcome of :func:`check`; prints as one sentence.
+
+    Attributes
+    ----------
+    exercise : str
+        The exercise id.
+    correct : bool
+        Whether the value was right (also the verdict's truth value).
+    message : str
+        One sentence: the value with its unit, and the hint if it was not right.
+    """
 
     exercise: str
     correct: bool

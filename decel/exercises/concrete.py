@@ -47,6 +47,16 @@ def stiffness_for_peak(peak_g: float) -> float:
     container of mass ``M`` hitting a linear spring at ``V0`` (fitted set; gravity, damping
     and the shell's own force neglected).
 
+    Parameters
+    ----------
+    peak_g : float
+        Peak container acceleration, > 0 [g].
+
+    Returns
+    -------
+    float
+        The linear contact stiffness ``K`` [N/m].
+
     Examples
     --------
     >>> p = PresetMap()["concrete-2m"]
@@ -60,7 +70,20 @@ def stiffness_for_peak(peak_g: float) -> float:
 
 def largest_excursion(k: float, *, t_end: float = _EX2_SPAN) -> float:
     """Largest ``|z|`` [m] of the fitted drop (consistent variant) with per-spring stiffness
-    ``k`` [N/m], over ``[0, t_end]`` [s]."""
+    ``k`` [N/m], over ``[0, t_end]`` [s].
+
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs, > 0 [N/m].
+    t_end : float, optional
+        Simulated time, default 0.3 [s].
+
+    Returns
+    -------
+    float
+        The largest ``|z|`` of the payload relative to the container's centre [m].
+    """
     k = v.positive("k", k, "N/m")
     r = simulate(PresetMap()["concrete-2m"].replace(k=k), t_end=t_end)
     return float(np.max(np.abs(r.z)))
@@ -70,7 +93,13 @@ def largest_excursion(k: float, *, t_end: float = _EX2_SPAN) -> float:
 def wall_safe_stiffness() -> float:
     """Smallest ``k`` [N/m] with :func:`largest_excursion` equal to the clearance of
     :func:`decel.figures.concrete.rattle_space` (root in ln k, between the fitted k and
-    1e6 N/m)."""
+    1e6 N/m).
+
+    Returns
+    -------
+    float
+        The stiffness of each of the four springs [N/m] (computed once, then cached).
+    """
     p = PresetMap()["concrete-2m"]
     _, clearance = rattle_space(p)
 
@@ -82,7 +111,13 @@ def wall_safe_stiffness() -> float:
 
 def payload_share() -> float:
     """Share [-] of the initial mechanical energy dissipated by ``alpha`` and ``delta`` until
-    the container rests (consistent variant, :func:`decel.paper.claims.concrete.complete_run`)."""
+    the container rests (consistent variant, :func:`decel.paper.claims.concrete.complete_run`).
+
+    Returns
+    -------
+    float
+        ``(payload_viscous + payload_coulomb) / E(0)`` at the end of the complete run [-].
+    """
     E = complete_run("consistent").energy
     return float((E["payload_viscous"][-1] + E["payload_coulomb"][-1]) / E["total"][0])
 

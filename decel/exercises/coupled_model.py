@@ -47,6 +47,20 @@ def air_drag(*, C_D: float, R: float = R_PERP, rho: float = RHO_AIR) -> float:
 
     ``C_D`` [-] drag coefficient, ``R`` [m] radius of the frontal area, ``rho`` [kg/m^3].
 
+    Parameters
+    ----------
+    C_D : float
+        Drag coefficient, > 0 [-].
+    R : float, optional
+        Radius of the frontal area, > 0 [m]; default :data:`R_PERP` (0.16 m).
+    rho : float, optional
+        Density of the air, > 0 [kg/m^3]; default :data:`decel.constants.RHO_AIR` (1.2).
+
+    Returns
+    -------
+    float
+        The drag coefficient ``B_a`` [kg/m].
+
     Examples
     --------
     >>> round(air_drag(C_D=0.47), 5)
@@ -62,6 +76,18 @@ def drag_impact_speed(*, C_D: float, H: float) -> float:
     """Impact speed [m/s] of the whole concrete-drop container (container + payload mass,
     no payload motion) released at rest ``H`` [m] above the ground, with ``B_a`` of
     :func:`air_drag` for ``C_D`` [-]; from :func:`decel.simulate` (the ``touch`` event).
+
+    Parameters
+    ----------
+    C_D : float
+        Drag coefficient, > 0 [-].
+    H : float
+        Release height of the container's lowest point above the ground, > 0 [m].
+
+    Returns
+    -------
+    float
+        The downward speed at the first touch-down [m/s].
 
     Examples
     --------
@@ -81,7 +107,13 @@ def drag_impact_speed(*, C_D: float, H: float) -> float:
 def coupling_work_at_apex() -> float:
     """Coupling work ``W`` [J] of the paper variant (fitted concrete set, preset start) at
     the first maximum of ``Z`` after the impact (:mod:`decel.model.energy`); dense samples
-    (``max_step`` 1 ms), since a free flight is otherwise taken in a few long steps."""
+    (``max_step`` 1 ms), since a free flight is otherwise taken in a few long steps.
+
+    Returns
+    -------
+    float
+        The coupling work at the apex [J] (negative: the container has risen above ``L0``).
+    """
     r = simulate(PresetMap()["concrete-2m"], t_end=_APEX_SPAN, variant="paper",
                  max_step=_APEX_STEP)
     t_apex = float(crossings(r.t, r.Zdot, -1)[0])
@@ -91,7 +123,13 @@ def coupling_work_at_apex() -> float:
 def paper_release_delta() -> float:
     """Largest ``delta`` [N] for which the paper variant's payload leaves ``z = 0``: the
     printed payload equation is autonomous, so with unloaded springs (``f(0) = 0``) the
-    Coulomb force can hold it iff ``delta >= m g``; the answer is ``m g`` of the fitted set."""
+    Coulomb force can hold it iff ``delta >= m g``; the answer is ``m g`` of the fitted set.
+
+    Returns
+    -------
+    float
+        ``m g`` of the fitted set [N].
+    """
     p = PresetMap()["concrete-2m"]
     return p.m * p.g
 

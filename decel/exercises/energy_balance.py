@@ -34,7 +34,13 @@ EX1_RTOL = 1e-3  # the Coulomb term is 0.2 % of the rate at impact: 1 % would hi
 
 
 def undamped_params():
-    """The preset of the exercises with every damping term off (exercise 3)."""
+    """The preset of the exercises with every damping term off (exercise 3).
+
+    Returns
+    -------
+    decel.model.params.DropParams
+        Preset :data:`EX_PRESET` with ``A = Delta = alpha = delta = 0``.
+    """
     return presets[EX_PRESET].replace(A=0.0, Delta=0.0, alpha=0.0, delta=0.0)
 
 
@@ -44,7 +50,23 @@ def _run(params, variant: str):
 
 
 def first_lift(r) -> float:
-    """Time [s] of the first lift-off of a :class:`decel.solvers.drop.DropResult`."""
+    """Time [s] of the first lift-off of a :class:`decel.solvers.drop.DropResult`.
+
+    Parameters
+    ----------
+    r : decel.solvers.drop.DropResult
+        The run.
+
+    Returns
+    -------
+    float
+        The time of its first ``lift`` event [s].
+
+    Raises
+    ------
+    ValueError
+        If the container has not lifted off by the end of the run.
+    """
     lifts = [e.t for e in r.events if e.kind == "lift"]
     if not lifts:
         raise ValueError(f"t_end [s] = {float(r.t[-1])!r}: the container has not lifted off")

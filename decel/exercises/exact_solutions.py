@@ -32,7 +32,14 @@ _STEP = 1e-4  # relative step of the log-derivative of exercise 4 [-]
 
 
 def shell() -> dict[str, float]:
-    """``a`` [N/m^(1/2)], ``b`` [N/m^2], ``c`` [N], ``e_c`` [m] of the printed shell."""
+    """``a`` [N/m^(1/2)], ``b`` [N/m^2], ``c`` [N], ``e_c`` [m] of the printed shell.
+
+    Returns
+    -------
+    dict of str to float
+        ``{"a": [N/m^(1/2)], "b": [N/m^2], "c": [N], "e_c": [m]}`` of
+        :func:`decel.contact.force_coefficients` and :func:`decel.contact.critical_deflection`.
+    """
     s = PRINTED_SHELL
     a, b, c = contact.force_coefficients(E=s["E"], h=s["h"], R=s["R"], nu=s["nu"])
     return {"a": a, "b": b, "c": c, "e_c": contact.critical_deflection(h=s["h"], nu=s["nu"])}

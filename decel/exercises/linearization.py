@@ -36,6 +36,16 @@ def payload_mode_hz(figure_label: str) -> float:
     The lower of the two undamped natural frequencies, ``min |Im lambda| / (2 pi)``, of
     :func:`decel.model.linearize.eigenvalues` for :func:`decel.model.linearize.figure_params`.
 
+    Parameters
+    ----------
+    figure_label : str
+        ``"A"``, ``"B"`` or ``"C"``, the paper's Fig. diffgeomfluidA/B/C.
+
+    Returns
+    -------
+    float
+        The payload-mode frequency [Hz].
+
     Examples
     --------
     >>> round(payload_mode_hz("B"), 2)
@@ -50,6 +60,18 @@ def payload_damping_ratio(figure_label: str, *, alpha: float) -> float:
 
     ``alpha`` [N s/m] is the payload damping; the other parameters are those of
     :func:`decel.model.linearize.figure_params`.
+
+    Parameters
+    ----------
+    figure_label : str
+        ``"A"``, ``"B"`` or ``"C"``, the paper's Fig. diffgeomfluidA/B/C.
+    alpha : float
+        Payload damping [N s/m].
+
+    Returns
+    -------
+    float
+        The damping ratio of the eigenvalue of smallest modulus, clipped at 0 [-].
 
     Examples
     --------

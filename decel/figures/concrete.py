@@ -70,7 +70,21 @@ def _check_results(results) -> Mapping[str, DropResult]:
 
 def cycle_phases(result: DropResult, *, t_max: float | None = None) -> list[Phase]:
     """Phases of :func:`decel.analysis.phases.impact_phases` that lie inside their own impact cycle
-    (before the next touch-down, ``t0 < t1``) and end by ``t_max`` [s] (default: run end)."""
+    (before the next touch-down, ``t0 < t1``) and end by ``t_max`` [s] (default: run end).
+
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        The run.
+    t_max : float or None, optional
+        Latest end of a phase that is kept [s]; None (default): the end of the run.
+
+    Returns
+    -------
+    list of decel.analysis.phases.Phase
+        The phases kept, in the order of :func:`decel.analysis.phases.impact_phases`, each with
+        its ``label``, ``cycle`` and times ``t0``, ``t1`` [s].
+    """
     _check_result("result", result)
     t_end = float(result.t[-1]) if t_max is None else t_max
     touches = [0.0] if result.params.gap == 0.0 else []
@@ -93,6 +107,23 @@ def rattle_space(params: DropParams, *, h: float = PRINTED_SHELL["h"],
     reads it from the suspension geometry, a "square shaped" box whose half size ``s`` is
     what the horizontal springs of length ``l1`` leave inside the inner equatorial radius,
     ``s = R_perp - h - l1``.
+
+    Parameters
+    ----------
+    params : decel.model.params.DropParams
+        The drop; its ``L0`` (the polar outer radius ``R_par``) [m] and ``l1`` [m] are read.
+    h : float, optional
+        Wall thickness, > 0 [m]; default the printed 4.78 mm.
+    R_perp : float, optional
+        Equatorial outer radius of the container, > 0 [m]; default :data:`R_PERP` (0.16 m).
+
+    Returns
+    -------
+    wall : float
+        Inner polar radius ``L0 - h`` [m].
+    clearance : float
+        Largest distance of the payload's centre from the container's centre before the
+        payload touches a wall, ``wall - s`` [m].
 
     Examples
     --------
@@ -124,6 +155,19 @@ def plot_impact(results: Mapping[str, DropResult], *, t_max: float = IMPACT_SPAN
     payload's height above ground ``Z + z`` [mm]. Bottom: the accelerations [g] of the
     container ``Z''`` (solid) and of the payload ``Z'' + z''`` (dashed), with the free-fall
     value ``-g`` that both have just before the impact (dotted).
+
+    Parameters
+    ----------
+    results : mapping of str to decel.solvers.drop.DropResult
+        Variant name -> its run (non-empty); the colours follow
+        :data:`decel.figures.style.VARIANT_COLOURS`.
+    t_max : float, optional
+        End of the plotted window, > 0 [s]; default :data:`IMPACT_SPAN` (0.12 s).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms], the top one with the inset.
 
     Examples
     --------
@@ -171,6 +215,23 @@ def plot_timeline(result: DropResult, *, wall: float, clearance: float,
     ``Z +- clearance`` [m] the positions the payload's centre can take without touching a
     wall. Bottom: the accelerations [g], container solid, payload dashed, ``-g`` dotted.
     Phases I-IV (:func:`cycle_phases`) are shaded and labelled in both panels.
+
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        The run; its ``variant`` sets the colour of the container's lines.
+    wall : float
+        Half-width of the grey stripe, the inner radius of the container, > 0 [m] (e.g. from
+        :func:`rattle_space`).
+    clearance : float
+        Half-width of the darker core, in (0, ``wall``) [m] (e.g. from :func:`rattle_space`).
+    t_max : float, optional
+        End of the plotted window, > 0 [s]; default :data:`TIMELINE_SPAN` (0.4 s).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: heights [mm] (top), accelerations [g] (bottom).
 
     Examples
     --------
@@ -230,6 +291,21 @@ def plot_dissipation(result: DropResult, *, stages: Stages, t_max: float | None 
     the impact-deformation and regular-friction groups (bottom), up to ``t_max`` [s] (default
     twice the end of stage 2), with the boundaries of ``stages`` (:class:`Stages`).
 
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        The run.
+    stages : decel.paper.claims.concrete.Stages
+        Boundaries of the two dissipation stages [s]; ``lift`` and ``end`` are drawn.
+    t_max : float or None, optional
+        End of the plotted window, > 0 [s]; None (default): ``2 * stages.end``, or
+        ``3 * stages.lift`` if stage 2 is empty (``end <= lift``).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: dissipated work [J] (top), power [W] (bottom).
+
     Examples
     --------
     >>> import decel
@@ -276,6 +352,17 @@ def plot_complete(results: Mapping[str, DropResult]) -> Figure:
     """Container height ``Z`` [mm] against time [s] over the complete runs (one per variant),
     with a marker at each lift-off; the time axis ends shortly after the last rest time
     (:func:`decel.paper.claims.concrete.rest_time`), or at the end of the runs.
+
+    Parameters
+    ----------
+    results : mapping of str to decel.solvers.drop.DropResult
+        Variant name -> its run (non-empty), each best run until the container rests (e.g.
+        :func:`decel.paper.claims.concrete.complete_run`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: the height [mm] against time [s], one line per run with its lift-offs.
 
     Examples
     --------

@@ -51,8 +51,16 @@ def plot_critical_ratio(nu: Sequence[float], *, nu_mark: float | None = None) ->
 
     Parameters
     ----------
-    nu : Poisson ratios [-] to plot, each in (-1, 0.5).
-    nu_mark : a Poisson ratio [-] to mark with its values (the paper's 0.35), or None.
+    nu : sequence of float
+        Poisson ratios to plot, at least two, each in (-1, 0.5) [-].
+    nu_mark : float or None, optional
+        A Poisson ratio to mark with its values (the paper's 0.35), in (-1, 0.5) [-]; None
+        (default): no mark.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: ``e_c / h`` and ``e_x / h`` [-] against ``nu`` [-].
 
     Examples
     --------
@@ -91,8 +99,21 @@ def plot_branches(*, a: float, b: float, c: float, e_c: float, e_max: float) -> 
 
     Parameters
     ----------
-    a, b, c : force coefficients [N/m^(1/2)], [N/m^2], [N]; e_c : critical deflection [m];
-    e_max : largest deflection plotted [m], > e_c.
+    a : float
+        Hertz coefficient of the shell, > 0 [N/m^(1/2)].
+    b : float
+        Cubic-energy coefficient of phase I, > 0 [N/m^2].
+    c : float
+        Constant force of phase II, > 0 [N].
+    e_c : float
+        Critical deflection of the phase change, > 0 [m].
+    e_max : float
+        Largest deflection plotted, > e_c [m].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels against the deflection [mm]: energies [J] (left), force [N] (right).
 
     Examples
     --------
@@ -152,12 +173,34 @@ def plot_pingpong(*, E: float, h: float, R: float, nu: float, m: float,
 
     Parameters
     ----------
-    E [Pa], h [m], R [m], nu [-] : the shell. m : container mass [kg].
-    amplitudes : release deflections Z0 [m] of the inset (non-zero).
-    t : times [s] of the inset (each curve costs ~10 ms per time).
-    e_max : largest deflection of the main axes [m].
-    mu : friction coefficient [-] of W. force_measured : a measured force [N] to compare with
-        (noted in the corner when off the axes), or None.
+    E : float
+        Young's modulus of the shell [Pa].
+    h : float
+        Wall thickness of the shell [m].
+    R : float
+        Radius of the shell [m].
+    nu : float
+        Poisson ratio of the shell [-].
+    m : float
+        Container mass, > 0 [kg].
+    amplitudes : sequence of float
+        Release deflections ``Z0`` of the inset, non-zero [m].
+    t : sequence of float
+        Times of the inset [s] (each curve costs ~10 ms per time).
+    e_max : float
+        Largest deflection of the main axes, > 0 [m].
+    mu : float, optional
+        Friction coefficient of W (default 1) [-].
+    force_measured : float or None, optional
+        A measured force to compare with, > 0 [N]: drawn as a dashed line at
+        ``force_measured / FORCE_SCALE``, or noted in the corner when off the axes; None
+        (default): nothing.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes against the deflection [mm] (U, W [J]; F / 100 [N]), with the inset of
+        ``Z`` [mm] against ``t`` [ms].
 
     Examples
     --------
@@ -224,8 +267,23 @@ def plot_period_amplitude(amplitudes: Sequence[float], *, a: float, b: float, c:
 
     Parameters
     ----------
-    amplitudes : release deflections Z0 [m] (> 0, increasing), log-spaced reads best.
-    a, b, c : [N/m^(1/2)], [N/m^2], [N]; e_c : critical deflection [m]; m : mass [kg].
+    amplitudes : sequence of float
+        Release deflections ``Z0``, at least two, > 0, increasing [m]; log-spaced reads best.
+    a : float
+        Hertz coefficient of the shell, > 0 [N/m^(1/2)].
+    b : float
+        Cubic-energy coefficient of phase I, > 0 [N/m^2].
+    c : float
+        Constant force of phase II, > 0 [N].
+    e_c : float
+        Critical deflection of the phase change, > 0 [m].
+    m : float
+        Mass of the oscillator, > 0 [kg].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: the period [ms] against the amplitude [mm] (log axis), three curves.
 
     Examples
     --------
@@ -266,9 +324,17 @@ def plot_modulus_estimates(estimates: Mapping[str, float], *, printed: float,
 
     Parameters
     ----------
-    estimates : label -> modulus [Pa] (each > 0), one row each.
-    printed : the printed modulus [Pa], drawn as a vertical line.
-    band : an optional (low, high) range [Pa] to shade (e.g. data-sheet values).
+    estimates : mapping of str to float
+        Label -> modulus, each > 0 [Pa]; one row each, at least one.
+    printed : float
+        The printed modulus, > 0 [Pa], drawn as a vertical line.
+    band : tuple of (float, float) or None, optional
+        A ``(low, high)`` range to shade (e.g. data-sheet values) [Pa]; None (default): none.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: the moduli [Pa] on a log axis, one row per estimate.
 
     Examples
     --------

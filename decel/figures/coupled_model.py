@@ -47,6 +47,21 @@ def _check_result(name: str, result) -> DropResult:
 def touch_time(result: DropResult) -> float:
     """Time [s] of the first touch-down of a run (0 for a run that starts at impact).
 
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        The run.
+
+    Returns
+    -------
+    float
+        Time of the first ``touch`` event, or 0 if the run starts at impact (``gap = 0``) [s].
+
+    Raises
+    ------
+    ValueError
+        If the container starts above the ground and never touches it in the run.
+
     Examples
     --------
     >>> import decel
@@ -72,6 +87,18 @@ def plot_justsphere(result: DropResult) -> Figure:
     inset of the lower panel shows the shell's elastic energy, ``M g Z``, the kinetic energy
     and their sum (thick) [J]; the sum falls by the dissipated work (two drops: compression
     and restitution), and the dotted line (sum + dissipated) is flat.
+
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        A run of the empty container (``payload=False``); dense samples (a small
+        ``max_step``) draw smooth curves.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: ``Z''`` [g] (top) and ``Z`` [mm] with the inset
+        of energies [J] (bottom).
 
     Examples
     --------
@@ -126,6 +153,18 @@ def plot_budget(results: Mapping[str, DropResult]) -> Figure:
     (dashed) and, for the paper variant, ``E + D - W`` with ``W`` its coupling work
     (dotted) [J]. Bottom: the closure residual ``E + D - W - E(0)`` relative to ``E(0)``.
 
+    Parameters
+    ----------
+    results : mapping of str to decel.solvers.drop.DropResult
+        Variant name -> its run (non-empty); the colours follow
+        :data:`decel.figures.style.VARIANT_COLOURS`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: energies [J] (top), relative residual [-]
+        (bottom).
+
     Examples
     --------
     >>> import decel
@@ -165,6 +204,17 @@ def plot_steps(result: DropResult) -> Figure:
     One point per accepted step (consecutive samples of one segment), events as dotted
     vertical lines, contact shaded.
 
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        The run; its ``variant`` sets the colour.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: the step size [s] against time [ms], with the numbers of steps and events in
+        the title.
+
     Examples
     --------
     >>> import decel
@@ -188,7 +238,14 @@ def plot_steps(result: DropResult) -> Figure:
 
 
 def event_table() -> str:
-    """The event table of :mod:`decel.model.events` as a Markdown table (for a page)."""
+    """The event table of :mod:`decel.model.events` as a Markdown table (for a page).
+
+    Returns
+    -------
+    str
+        A header and one row per entry of :data:`decel.model.events.EVENT_TABLE`: the event
+        kind, its guard and the switch it makes.
+    """
     rows = ["| event | guard (positive while the segment is valid) | switch |",
             "| --- | --- | --- |"]
     rows += [f"| `{r.kind}` | `{r.guard}` | {r.switch} |" for r in EVENT_TABLE]

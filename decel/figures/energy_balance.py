@@ -64,6 +64,22 @@ def residual_runs(params: DropParams, *, rtols: Sequence[float], t_end: float,
                   ) -> dict[tuple[str, float], DropResult]:
     """One :func:`decel.simulate` per (variant, rtol) [-] up to ``t_end`` [s].
 
+    Parameters
+    ----------
+    params : decel.model.params.DropParams
+        The drop.
+    rtols : sequence of float
+        Relative tolerances of the solver, at least one [-].
+    t_end : float
+        Simulated time of each run [s].
+    variants : sequence of str, optional
+        Model variants to run; default both, ``"consistent"`` and ``"paper"``.
+
+    Returns
+    -------
+    dict of (str, float) to decel.solvers.drop.DropResult
+        ``(variant, rtol) -> run``, variants outermost, in the order given.
+
     Examples
     --------
     >>> import decel
@@ -81,6 +97,16 @@ def residual_runs(params: DropParams, *, rtols: Sequence[float], t_end: float,
 def plot_residuals(runs: Mapping[tuple[str, float], DropResult]):
     """``|residual| / E0`` [-] against time [ms], log scale, one panel per variant and one
     curve per tolerance (the output of :func:`residual_runs`).
+
+    Parameters
+    ----------
+    runs : mapping of (str, float) to decel.solvers.drop.DropResult
+        ``(variant, rtol [-]) -> run``, as returned by :func:`residual_runs`; non-empty.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per variant (in the order of first appearance), sharing the y axis.
 
     Examples
     --------
@@ -120,6 +146,20 @@ def plot_energy_evolution(result: DropResult, *, t_detail: float, t_long: float)
     and, thick, the dissipation rate dD/dt [W] of
     :func:`decel.analysis.dissipation.dissipation_rates` (symlog axis,
     linear below 1 W, so the payload's tens of watts show beside the kW of the impact).
+
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        The drop; its ``variant`` sets the colour.
+    t_detail : float
+        End of the time window of rows 1-3, > 0 [s].
+    t_long : float
+        End of the time window of row 4, >= ``t_detail`` [s].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Four rows of panels against time [ms], the fourth with a twin axis for dD/dt [W].
 
     Examples
     --------
@@ -185,6 +225,18 @@ def plot_balance_detail(results: Mapping[str, DropResult], *, t_max: float):
     middle: the cumulative dissipation per channel, stacked (channels that stay empty are left
     out) [J]; bottom: the residual
     ``(total + dissipated - W - E0) / E0`` [-].
+
+    Parameters
+    ----------
+    results : mapping of str to decel.solvers.drop.DropResult
+        Column title -> drop (non-empty); each run's ``variant`` sets its colour.
+    t_max : float
+        End of the plotted window, > 0 [s].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three rows of panels against time [ms], one column per entry of ``results``.
 
     Examples
     --------

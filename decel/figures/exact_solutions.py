@@ -51,16 +51,29 @@ def time_comparison(Z, t_exact, t_ref, *, Z_printed=None, t_printed=None, t_exac
 
     Parameters
     ----------
-    Z : deflections [m]; t_exact, t_ref : exact and reference times [s] at ``Z``.
-    Z_printed, t_printed : deflections [m] and times [s] of a printed formula (optional);
-    t_exact_printed : the exact times [s] at ``Z_printed`` (needed with ``t_printed``).
-    law : predicted relative error of the printed formula [-] at ``Z_printed`` (optional).
-    e_c : critical deflection [m], drawn as a vertical line (optional).
-    ref_label : legend text of the reference.
+    Z : array_like
+        Deflections [m].
+    t_exact, t_ref : array_like
+        Exact and reference times at ``Z``, one per deflection [s].
+    Z_printed : array_like or None, optional
+        Deflections of a printed formula [m] (used with ``t_printed``).
+    t_printed : array_like or None, optional
+        Times of the printed formula at ``Z_printed`` [s]; None (default): no printed formula.
+    t_exact_printed : array_like or None, optional
+        The exact times at ``Z_printed`` [s] (needed with ``t_printed``).
+    law : array_like or None, optional
+        Predicted relative error of the printed formula at ``Z_printed`` [-] (drawn only with
+        ``t_printed``).
+    e_c : float or None, optional
+        Critical deflection, drawn as a vertical line [m]; None (default): no line.
+    ref_label : str, optional
+        Legend text of the reference; default ``"mpmath quadrature"``.
 
     Returns
     -------
-    matplotlib Figure with two panels (times; relative differences).
+    matplotlib.figure.Figure
+        Two panels sharing the deflection axis [mm]: times [ms] (top) and relative
+        differences [-] on a log axis (bottom).
 
     Examples
     --------
@@ -113,6 +126,32 @@ def exact_samples(A: float, *, a: float, b: float, c: float, e_c: float, m: floa
     computed with :func:`decel.exact.oscillation`, the rest follows from its symmetries
     ``Z(T/2 - t) = -Z(t)``, ``Z(T - t) = Z(t)`` (exactly, no interpolation).
 
+    Parameters
+    ----------
+    A : float
+        Release deflection (the amplitude) [m].
+    a : float
+        Hertz coefficient of the shell [N/m^(1/2)].
+    b : float
+        Cubic-energy coefficient of phase I [N/m^2].
+    c : float
+        Constant force of phase II [N].
+    e_c : float
+        Critical deflection of the phase change [m].
+    m : float
+        Mass of the oscillator [kg].
+    t_end : float
+        End of the time grid, > 0 [s].
+    per_quarter : int, optional
+        Time steps per quarter period, >= 2 (default 30) [-].
+
+    Returns
+    -------
+    t : numpy.ndarray
+        Uniform times from 0 to the last grid time not after ``t_end`` [s].
+    Z : numpy.ndarray
+        Exact deflections at ``t`` [m].
+
     Examples
     --------
     >>> t, z = exact_samples(0.005, a=41.55, b=1.24e5, c=0.943, e_c=0.0169, m=4.0, t_end=0.1,
@@ -137,6 +176,30 @@ def oscillations(amplitudes: Sequence[float], *, a: float, b: float, c: float, e
     Solid lines for amplitudes below ``e_c`` [m], dashed above; ``Z = +-e_c`` as thin lines
     (the paper's inset of Fig. "pingpongmodel"). a [N/m^(1/2)], b [N/m^2], c [N], m [kg];
     ``t_end`` [s] the end of the time axis; samples from :func:`exact_samples`.
+
+    Parameters
+    ----------
+    amplitudes : sequence of float
+        Release deflections, at least one [m].
+    a : float
+        Hertz coefficient of the shell [N/m^(1/2)].
+    b : float
+        Cubic-energy coefficient of phase I [N/m^2].
+    c : float
+        Constant force of phase II [N].
+    e_c : float
+        Critical deflection of the phase change [m].
+    m : float
+        Mass of the oscillator [kg].
+    t_end : float
+        End of the time axis, > 0 [s].
+    per_quarter : int, optional
+        Time steps per quarter period of each curve, >= 2 (default 30) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: ``Z`` [mm] against ``t`` [ms], one line per amplitude.
 
     Examples
     --------
@@ -166,6 +229,28 @@ def smoothness(A: float, *, a: float, b: float, c: float, e_c: float, m: float,
     ``Z(t)`` from :func:`exact_samples`; ``Z'`` [m/s] and ``Z''`` [m/s^2] by second-order
     finite differences of it (``numpy.gradient``), ``Z''`` compared with
     ``-sign(Z) F(|Z|)/m`` from :func:`decel.contact.force`. Crossings of ``+-e_c`` are marked.
+
+    Parameters
+    ----------
+    A : float
+        Release deflection (the amplitude) [m].
+    a : float
+        Hertz coefficient of the shell [N/m^(1/2)].
+    b : float
+        Cubic-energy coefficient of phase I [N/m^2].
+    c : float
+        Constant force of phase II [N].
+    e_c : float
+        Critical deflection of the phase change [m].
+    m : float
+        Mass of the oscillator [kg].
+    per_quarter : int, optional
+        Time steps per quarter period, >= 2 (default 100) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three panels sharing the time axis [ms]: ``Z`` [mm], ``Z'`` [m/s] and ``Z''`` [m/s^2].
 
     Examples
     --------
@@ -204,6 +289,27 @@ def period_vs_amplitude(A, T, *, e_c: float,
     ``slopes`` maps a legend text to ``(p, A0)``: a line ``T ~ A^p`` through the curve at the
     amplitude ``A0`` [m]. The period axis is limited to the data range (x0.8 .. x1.25).
     ``A_ref`` [m], ``T_ref`` [s], optional: reference periods (quadrature) drawn as markers.
+
+    Parameters
+    ----------
+    A : array_like
+        Amplitudes [m].
+    T : array_like
+        Periods at ``A``, one per amplitude [s].
+    e_c : float
+        Critical deflection, > 0 [m].
+    slopes : mapping of str to (float, float) or None, optional
+        Legend text -> ``(p, A0)``: the exponent [-] and the amplitude [m] of a reference line
+        ``T ~ A^p``; None (default): no reference lines.
+    A_ref : array_like or None, optional
+        Amplitudes of the reference periods [m] (used with ``T_ref``).
+    T_ref : array_like or None, optional
+        Reference periods at ``A_ref`` [s]; None (default): no markers.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One log-log axes: the period [ms] against the amplitude [mm].
 
     Examples
     --------

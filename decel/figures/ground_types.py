@@ -43,6 +43,22 @@ def calibration_figure(*, V0: Sequence[float], names: Sequence[str], printed, co
     """Left: printed (markers) and calibrated (lines) peak payload [g] vs V0 [m/s], log axis;
     right: the residuals ``log(computed / printed)`` [-] with the paper's 10% band.
 
+    Parameters
+    ----------
+    V0 : sequence of float
+        Impact speeds of the table's rows [m/s].
+    names : sequence of str
+        Ground names of the table's columns (colours from :data:`GROUND_COLOURS`).
+    printed : array_like
+        Printed peak payload accelerations, shape ``(len(V0), len(names))`` [g].
+    computed : array_like
+        Peak payload accelerations of the calibrated model, same shape [g].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels against V0 [m/s]: the peaks [g] (left), the log residuals [-] (right).
+
     Examples
     --------
     >>> import numpy as np
@@ -72,6 +88,19 @@ def energy_profiles_figure(results: Mapping[str, object], *, t_max: float | None
     """Dissipated energy (top) and mechanical energy (bottom) [J] against time [ms], one
     curve per ground; ``results`` maps ground name -> :class:`decel.solvers.drop.DropResult`.
 
+    Parameters
+    ----------
+    results : mapping of str to decel.solvers.drop.DropResult
+        Ground name -> its drop (non-empty); the colours follow :data:`GROUND_COLOURS`.
+    t_max : float or None, optional
+        Right end of the time axis [s]; None (default): matplotlib's automatic limits.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: dissipated (top) and mechanical (bottom)
+        energy [J].
+
     Examples
     --------
     >>> import decel
@@ -97,6 +126,22 @@ def energy_profiles_figure(results: Mapping[str, object], *, t_max: float | None
 def synchronism_figure(*, V0: Sequence[float], names: Sequence[str], printed, computed):
     """Table "tab:title1": printed values (left, unit not printed) and the computed
     ``int_0^T Z' z' dt`` [m^2/s] (right) against V0 [m/s], one line per ground.
+
+    Parameters
+    ----------
+    V0 : sequence of float
+        Impact speeds of the table's rows [m/s].
+    names : sequence of str
+        Ground names of the table's columns (colours from :data:`GROUND_COLOURS`).
+    printed : array_like
+        Printed values of Table "tab:title1", shape ``(len(V0), len(names))`` (no unit printed).
+    computed : array_like
+        Computed synchronism integrals, same shape [m^2/s].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels against V0 [m/s]: printed (left) and computed (right) values.
 
     Examples
     --------

@@ -49,6 +49,16 @@ _ICONS = {
 def offline_jshtml(anim) -> str:
     """``anim.to_jshtml()`` without the CDN stylesheet; button icons as Unicode text.
     Raises ValueError if anything else in the player still names a remote address.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+        The animation to embed.
+
+    Returns
+    -------
+    str
+        The HTML of the player (frames, slider and buttons), with no remote address.
     """
     html = _CDN_LINK.sub("", anim.to_jshtml())
     for cls, symbol in _ICONS.items():
@@ -71,6 +81,24 @@ def payload_sweep_animation(
 ):
     """Animation (one frame per k [N/m]) of the payload and container accelerations [g]
     against time [ms], from one :func:`decel.sweep` over ``k``; returns (animation, sweep).
+
+    Parameters
+    ----------
+    params : decel.model.params.DropParams
+        The drop whose spring stiffness ``k`` is swept.
+    k_values : sequence of float
+        Spring stiffnesses, at least two, one frame each [N/m].
+    t_end : float
+        Simulated time and end of the time axis, > 0 [s].
+    variant : str, optional
+        Model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    anim : matplotlib.animation.FuncAnimation
+        One frame per ``k``: the accelerations [g] against t [ms], the peaks [g] in the title.
+    sweep : decel.solvers.sweeps.SweepResult
+        The sweep over ``k``, with series at 301 times from 0 to ``t_end`` [s].
 
     Examples
     --------
@@ -115,6 +143,21 @@ def payload_sweep_animation(
 def spring_force_animation(*, k: float, l0: float, ratios: Sequence[float]):
     """Animation (one frame per pretension ``l1 / l0`` >= 1) of the spring force [N] against
     ``z`` [mm], with the force without pretension for reference.
+
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs [N/m].
+    l0 : float
+        Rest length of each spring [m].
+    ratios : sequence of float
+        Pretensions ``l1 / l0``, at least two, each >= 1, one frame each [-].
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        One frame per ratio over ``|z| <= 1.5 l0 max(ratios)``; the title gives the linear
+        stiffness ``k1 = -f'(0)`` [N/m].
 
     Examples
     --------

@@ -39,6 +39,16 @@ def first_drop(results: Mapping[str, object]):
     """``Z(t)`` (top) and ``z(t)`` (bottom) of the drops in ``results`` (variant -> result).
     ``results`` maps a variant name to its :class:`decel.DropResult`; time in ms, heights in
     mm. The contact spans of the first result are shaded, ``L0`` is a dashed line.
+
+    Parameters
+    ----------
+    results : mapping of str to decel.solvers.drop.DropResult
+        Variant name (``"consistent"`` or ``"paper"``) -> its run; at least one.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: ``Z`` [mm] (top) and ``z`` [mm] (bottom).
     """
     if not results:
         raise ValueError("results = {}: need at least one variant -> DropResult")
@@ -60,7 +70,20 @@ def first_drop(results: Mapping[str, object]):
 
 
 def status_bars(counts: Mapping[str, int]):
-    """Horizontal bars of the number of claims per status, in the book's status colours."""
+    """Horizontal bars of the number of claims per status, in the book's status colours.
+
+    Parameters
+    ----------
+    counts : mapping of str to int
+        Claim status -> number of claims, >= 0 [-]; statuses not among the four of
+        :data:`decel.paper.report.STATUS_MARK` are ignored, at least one must be known.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes, a bar per known status (in the order of ``STATUS_MARK``, top down) labelled
+        with its count.
+    """
     names = [s for s in STATUS_MARK if s in counts]
     if not names:
         raise ValueError(f"counts = {dict(counts)!r}: no known status")
@@ -90,11 +113,25 @@ def _agreement(claim) -> str:
 
 @dataclass(frozen=True)
 class ClaimsByChapter:
-    """Claims grouped by chapter key, in ledger order (HTML and plain-text forms)."""
+    """Claims grouped by chapter key, in ledger order (HTML and plain-text forms).
+
+    Attributes
+    ----------
+    groups : tuple of (str, tuple of decel.paper.ledger.ClaimResult)
+        ``(chapter key, rows)`` pairs, chapters in the order of their first claim, the rows
+        (evaluated claims) of each in ledger order.
+    """
     groups: tuple[tuple[str, tuple], ...]  # (chapter key, rows)
 
     def counts(self) -> dict[str, dict[str, int]]:
-        """chapter key -> status -> number of claims."""
+        """chapter key -> status -> number of claims.
+
+        Returns
+        -------
+        dict of str to dict of str to int
+            Chapter key -> status (each of :data:`decel.paper.report.STATUS_MARK`) -> number of
+            claims [-].
+        """
         return {key: {s: sum(r.status == s for r in rows) for s in STATUS_MARK}
                 for key, rows in self.groups}
 
@@ -138,6 +175,16 @@ def claims_by_chapter(results: Sequence | None = None) -> ClaimsByChapter:
     """Group evaluated claims (default: ``decel.claims.evaluate()``) by chapter key.
     Chapters appear in the order of their first claim; keys missing from
     :data:`CHAPTER_PAGES` are kept under their key.
+
+    Parameters
+    ----------
+    results : sequence of decel.paper.ledger.ClaimResult or None, optional
+        Evaluated claims; None (default): every claim of the ledger, evaluated now.
+
+    Returns
+    -------
+    ClaimsByChapter
+        The claims grouped by chapter key.
 
     Examples
     --------

@@ -33,6 +33,24 @@ def zigzag(p0: Sequence[float], p1: Sequence[float], *, coils: int = _COILS,
     ``width`` is the half-amplitude of the zigzag, ``lead`` the fraction of the length left
     straight at each end. Returns two arrays of ``4 * coils + 4`` points.
 
+    Parameters
+    ----------
+    p0, p1 : sequence of float
+        Start and end points ``(x, y)`` of the spring [drawing units].
+    coils : int, optional
+        Number of zigzag coils, >= 1 (default 6) [-].
+    width : float, optional
+        Half-amplitude of the zigzag, > 0 (default 0.05) [drawing units].
+    lead : float, optional
+        Fraction of the length left straight at each end, in (0, 0.5) (default 0.15) [-].
+
+    Returns
+    -------
+    x : numpy.ndarray
+        The x coordinates of the ``4 * coils + 4`` points, from ``p0`` to ``p1`` [drawing units].
+    y : numpy.ndarray
+        Their y coordinates [drawing units].
+
     Examples
     --------
     >>> x, y = zigzag((0.0, 0.0), (1.0, 0.0), coils=2)
@@ -81,6 +99,23 @@ def schematic(*, h: float = 0.07, e: float = 0.12, z: float = -0.22, box: float 
     (exaggerated), deflection ``e = L0 - Z`` of the flattened bottom, payload position ``z``
     relative to the container's centre (negative: below) and the payload's side ``box``.
     The contact height ``L0`` is the radius. A top view shows the four radial springs.
+
+    Parameters
+    ----------
+    h : float, optional
+        Wall thickness, in (0, 0.25) (default 0.07) [R].
+    e : float, optional
+        Deflection ``L0 - Z`` of the flattened bottom, in (0, 0.4) (default 0.12) [R].
+    z : float, optional
+        Payload position relative to the container's centre, negative below (default -0.22);
+        the box must stay inside the shell, ``|z| < 1 - h - box / 2`` [R].
+    box : float, optional
+        Side of the payload's square box, in (0, 0.8) (default 0.34) [R].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The drawing: one axes without ticks, with the top view as an inset.
 
     Examples
     --------

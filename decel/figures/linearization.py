@@ -59,12 +59,15 @@ def eigenvalue_paths(figure_label: str, *, n_A: int = 41) -> dict[str, np.ndarra
 
     Parameters
     ----------
-    figure_label : ``"A"``, ``"B"`` or ``"C"`` (:func:`decel.model.linearize.figure_params`).
-    n_A : number of Stokes dampings ``A`` [N s/m] from 0 to ``FIGURE_A_MAX``, >= 2.
+    figure_label : str
+        ``"A"``, ``"B"`` or ``"C"`` (:func:`decel.model.linearize.figure_params`).
+    n_A : int, optional
+        Number of Stokes dampings ``A`` sampled evenly from 0 to ``FIGURE_A_MAX`` (5 N s/m),
+        >= 2 (default 41) [-].
 
     Returns
     -------
-    dict
+    dict of str to numpy.ndarray
         ``model -> array`` of shape ``(len(FIGURE_ALPHAS), n_A, 4)``, complex [1/s], plus
         ``"A"``: the sampled ``A`` [N s/m] and ``"alpha"``: ``FIGURE_ALPHAS`` [N s/m].
 
@@ -108,6 +111,20 @@ def plot_eigenvalues(figure_label: str, *, n_A: int = 41) -> Figure:
     ``FIGURE_ALPHAS`` as ``A`` goes from 0 to ``FIGURE_A_MAX`` N s/m; the marker sits at
     the ``A = FIGURE_A_MAX`` end. Axes in 1/s.
 
+    Parameters
+    ----------
+    figure_label : str
+        ``"A"``, ``"B"`` or ``"C"`` (:func:`decel.model.linearize.figure_params`).
+    n_A : int, optional
+        Number of Stokes dampings ``A`` sampled evenly from 0 to ``FIGURE_A_MAX`` (5 N s/m),
+        >= 2 (default 41) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels, ``Im lambda`` against ``Re lambda`` [1/s]: payload mode (left), container
+        mode (right).
+
     Examples
     --------
     >>> fig = plot_eigenvalues("A", n_A=3)
@@ -148,6 +165,18 @@ def plot_contact_stiffness(params: DropParams, *, e_peak: float) -> Figure:
     drop). The rest state (``e_eq``, ``kc``) of :func:`decel.model.linearize.linear_stiffnesses`
     and the secant stiffness at ``e_peak`` are marked. The tangent is a centred finite
     difference of :func:`decel.model.equations.contact_elastic` (a plotted curve only).
+
+    Parameters
+    ----------
+    params : decel.model.params.DropParams
+        The drop: its phase-I contact law and its rest state.
+    e_peak : float
+        The deflection to mark, in (``e_eq``, ``L0``) [m].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One log-log axes: the stiffness [N/m] against the deflection [mm].
 
     Examples
     --------

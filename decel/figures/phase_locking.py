@@ -52,17 +52,27 @@ def contour_figure(sweeps: Sequence, *, titles: Sequence[str], measures: Sequenc
                    suptitle: str = ""):
     """Four (t [ms], k [N/m]) contour panels of ``Z''`` (dashed) and ``Z'' + z''`` (solid), in g.
 
-    Parameters
-    ----------
-    sweeps : four :class:`~decel.sweep.SweepResult` over ``k`` with series (``t_eval``), in
-        the order of :data:`decel.paper.presets.CONTOUR_PANELS` (drawn clockwise from top left).
-    titles : one title per panel.
-    measures : optional :func:`decel.analysis.locking.sweep_locking` outputs, one per panel: their
-        ridges ``t_c(k)`` (blue) and ``t_p(k)`` (red) are drawn as thick lines.
-    suptitle : a title over the four panels.
-
     Levels are ``LEVEL_FRACTIONS`` of each series' own largest ``|acceleration|`` in the
     panel (thick: upward, thin: downward), so both show their ridges whatever their size.
+
+    Parameters
+    ----------
+    sweeps : sequence of decel.solvers.sweeps.SweepResult
+        Four sweeps over ``k`` [N/m] alone, with series (``t_eval`` [s]), in the order of
+        :data:`decel.paper.presets.CONTOUR_PANELS` (drawn clockwise from top left).
+    titles : sequence of str
+        One title per panel (four).
+    measures : sequence of mapping or None, optional
+        Four :func:`decel.analysis.locking.sweep_locking` outputs, one per panel: their ridges
+        ``t_c(k)`` (blue) and ``t_p(k)`` (red) [s] are drawn as thick lines; None (default):
+        no ridges.
+    suptitle : str, optional
+        A title over the four panels; empty (default): none.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two by two panels sharing their axes: ``k`` [N/m] against ``t`` [ms].
 
     Examples
     --------
@@ -118,6 +128,21 @@ def definition_figure(result, locking):
     the
     payload's first oscillation ``[0, T]``; vertical lines mark the ridges ``t_c``, ``t_p``.
 
+    Parameters
+    ----------
+    result : decel.solvers.drop.DropResult
+        One drop with a payload.
+    locking : decel.analysis.locking.Locking
+        Its measures (:func:`decel.analysis.locking.drop_locking`): the ridges
+        ``ridge_container``, ``ridge_payload`` [s] and the end of the first oscillation
+        ``window_end`` [s] are drawn.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the time axis [ms]: accelerations [g] (top), displacements [mm]
+        (bottom).
+
     Examples
     --------
     >>> import decel
@@ -161,6 +186,20 @@ def measures_figure(k, curves: Sequence[tuple[str, str, Mapping[str, np.ndarray]
     :func:`decel.analysis.locking.sweep_locking` keys plus ``"peak_ratio"``; the colour follows the
     panel label (in order of first appearance), solid for the consistent variant, dashed
     for the paper variant.
+
+    Parameters
+    ----------
+    k : array_like
+        Spring stiffnesses, the x axis of every panel [N/m].
+    curves : sequence of (str, str, mapping of str to array_like)
+        ``(panel label, variant, values)``; ``values`` holds ``"ridge_offset"`` [s],
+        ``"acceleration_correlation"``, ``"position_correlation"`` and ``"peak_ratio"`` [-],
+        each an array shaped like ``k``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two by two panels sharing the ``k`` axis [N/m], a legend of the curves below them.
 
     Examples
     --------

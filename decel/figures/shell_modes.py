@@ -69,13 +69,32 @@ def branches_vs_mode(
 
     Parameters
     ----------
-    ns : mode indices to draw (>= 1) [-].
-    E, rho, nu, R, h : the shell's modulus [Pa], density [kg/m^3], Poisson ratio [-],
-        radius [m] and thickness [m] (the left panel).
-    thickness_changed : thickness parameter of the right panel [-].
-    prefactor_changed : frequency prefactor of the right panel, ``f = Omega`` times it [Hz].
-    printed : the printed table [Hz], branch x mode (0 where nothing is printed).
-    printed_modes : the mode index of each column of ``printed`` [-].
+    ns : sequence of int
+        Mode indices to draw, each >= 1 [-].
+    E : float
+        Young's modulus of the shell [Pa] (the left panel).
+    rho : float
+        Density of the shell [kg/m^3] (the left panel).
+    nu : float
+        Poisson ratio [-] (both panels).
+    R : float
+        Radius of the shell [m] (the left panel).
+    h : float
+        Wall thickness of the shell [m] (the left panel).
+    thickness_changed : float
+        Thickness parameter of the right panel, > 0 [-].
+    prefactor_changed : float
+        Frequency prefactor of the right panel, ``f = Omega`` times it, > 0 [Hz].
+    printed : array_like
+        The printed table, branch x mode, shape ``(3, len(printed_modes))`` (0 where nothing
+        is printed) [Hz].
+    printed_modes : sequence of int
+        The mode index of each column of ``printed``, each >= 1 [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels sharing the log frequency axis [Hz], against the mode index [-].
 
     Examples
     --------
@@ -127,11 +146,22 @@ def omega_vs_thickness(
 
     Parameters
     ----------
-    ns : mode indices, one panel each (>= 1) [-].
-    nu : Poisson ratio [-].
-    taus : thickness parameters of the axis [-] (default 1e-7 ... 1e-1, log-spaced).
-    marks : vertical lines ``{label: tau}`` (e.g. the paper's shell) [-].
-    shear_factor : transverse shear factor kappa [-] of the shear theory.
+    ns : sequence of int
+        Mode indices, one panel each, each >= 1 [-].
+    nu : float
+        Poisson ratio, in (-1, 0.5) [-].
+    taus : array_like or None, optional
+        Thickness parameters of the axis, at least two, each > 0 [-]; None (default): 241
+        values log-spaced from 1e-7 to 1e-1.
+    marks : mapping of str to float or None, optional
+        Vertical lines ``{label: tau}`` (e.g. the paper's shell) [-]; None (default): none.
+    shear_factor : float, optional
+        Transverse shear factor kappa of the shear theory, > 0 (default 5/6) [-].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One log-log panel per mode index, sharing the ``Omega`` axis [-].
 
     Examples
     --------

@@ -48,15 +48,22 @@ def force_series_figure(*, k: float, l0: float, l1_values: Sequence[float],
 
     Parameters
     ----------
-    k : spring stiffness [N/m]. l0 : rest length [m]. l1_values : centred lengths [m]
-        (each >= l0). orders : odd truncation orders [-]; a truncation that is identically
-        zero (order 1 for ``l1 = l0``) is skipped.
+    k : float
+        Stiffness of each of the four springs [N/m].
+    l0 : float
+        Rest length of each spring [m].
+    l1_values : sequence of float
+        Centred lengths, one panel each, each >= l0 [m].
+    orders : sequence of int, optional
+        Odd truncation orders, each >= 1 (default 1, 3, 5, 7) [-]; a truncation that is
+        identically zero (order 1 for ``l1 = l0``) is skipped.
 
     Returns
     -------
     matplotlib.figure.Figure
-        ``z`` spans ``|z| <= 1.6 l1``; dotted verticals mark the radius of convergence
-        ``|z| = l1`` of the series (branch points at ``z = +- i l1``).
+        One panel per ``l1``: ``f`` [N] against ``z`` [mm]. ``z`` spans ``|z| <= 1.6 l1``;
+        dotted verticals mark the radius of convergence ``|z| = l1`` of the series (branch
+        points at ``z = +- i l1``).
 
     Examples
     --------
@@ -109,14 +116,18 @@ def equilibrium_load_figure(*, ratios: Sequence[float], loads: Sequence[float],
 
     Parameters
     ----------
-    ratios : values of ``l0 / l1`` [-] in (0, 1] (1: no pretension).
-    loads : the loads ``m g / (k l1)`` [-] on the axis (positive).
-    marks : ``(label, load, ratio)`` triples drawn as points on the exact curve.
+    ratios : sequence of float
+        Values of ``l0 / l1`` in (0, 1] (1: no pretension), at least one [-].
+    loads : sequence of float
+        The loads ``m g / (k l1)`` on the axis, at least two, each > 0 [-].
+    marks : sequence of (str, float, float), optional
+        ``(label, load [-], ratio [-])`` triples drawn as points on the exact curve; default
+        none.
 
     Returns
     -------
     matplotlib.figure.Figure
-        Solid: exact root of ``f = m g``; dashed: small-load limit
+        One log-log axes. Solid: exact root of ``f = m g``; dashed: small-load limit
         (``p / (4 (1 - r))`` with pretension, ``(p r^2 / 2)^(1/3)`` for ``r = 1``); dotted
         (paper colour): the printed approximation where it is real; thin grey: the
         large-load limit ``p / 4 + r`` from ``f -> -4 k (z + l0)``.
@@ -174,7 +185,21 @@ def frequency_amplitude_figure(*, k: float, m: float, l0: float, l1_values: Sequ
 
     Parameters
     ----------
-    k [N/m], m [kg], l0 [m], l1_values [m] (each in [l0, 2 l0]), amplitudes [m] (positive).
+    k : float
+        Stiffness of each of the four springs [N/m].
+    m : float
+        Payload mass, > 0 [kg].
+    l0 : float
+        Rest length of each spring [m].
+    l1_values : sequence of float
+        Centred lengths, one panel each, each in [l0, 2 l0] [m].
+    amplitudes : sequence of float
+        Amplitudes, at least two, each > 0 [m].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel per ``l1``, sharing the log frequency axis [Hz], against the amplitude [mm].
 
     Examples
     --------

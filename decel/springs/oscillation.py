@@ -35,6 +35,30 @@ def amplitude_from_speed(V0: float, *, k: float, m: float, l0: float, l1: float)
     """Amplitude [m] of ``m z'' = f(z)`` from ``z(0) = 0``, ``z'(0) = V0`` [m/s] (energy).
 
     ``V(A) = m V0^2/2`` gives ``sqrt(A^2 + l1^2) = l0 + sqrt((l1 - l0)^2 + m V0^2/(4k))``.
+
+    Parameters
+    ----------
+    V0 : float
+        Initial relative speed of the payload [m/s], finite and non-zero (only ``V0^2``
+        enters).
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0.
+
+    Returns
+    -------
+    float
+        Amplitude ``A`` [m], > 0.
+
+    Examples
+    --------
+    >>> round(amplitude_from_speed(1.0, k=1200.0, m=0.5, l0=0.09, l1=0.09), 6)   # m
+    0.04406
     """
     k, l0, l1 = _check_geometry(k, l0, l1)
     m = v.positive("m", m, "kg")
@@ -76,6 +100,24 @@ def period(amplitude: float, *, k: float, m: float, l0: float, l1: float) -> flo
     ``2 pi sqrt(m/k1)`` as ``A -> 0`` with pretension; for ``l1 = l0`` to the pure-cubic
     ``4 K(1/2) sqrt(m/k3) / A``.
 
+    Parameters
+    ----------
+    amplitude : float
+        Release position ``A`` [m], > 0.
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0 (ValueError otherwise).
+
+    Returns
+    -------
+    float
+        Period ``T`` [s].
+
     Examples
     --------
     >>> round(period(0.02, k=1200.0, m=0.5, l0=0.09, l1=0.09), 4)   # s
@@ -89,7 +131,32 @@ def period(amplitude: float, *, k: float, m: float, l0: float, l1: float) -> flo
 
 
 def period_from_speed(V0: float, *, k: float, m: float, l0: float, l1: float) -> float:
-    """Exact period [s] of ``m z'' = f(z)`` with ``z(0) = 0``, ``z'(0) = V0`` [m/s]."""
+    """Exact period [s] of ``m z'' = f(z)`` with ``z(0) = 0``, ``z'(0) = V0`` [m/s].
+
+    Parameters
+    ----------
+    V0 : float
+        Initial relative speed of the payload [m/s], finite and non-zero (only ``V0^2``
+        enters).
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0 (ValueError otherwise).
+
+    Returns
+    -------
+    float
+        Period ``T`` [s]: :func:`period` at the amplitude of :func:`amplitude_from_speed`.
+
+    Examples
+    --------
+    >>> round(period_from_speed(1.0, k=1200.0, m=0.5, l0=0.09, l1=0.09), 6)   # s
+    0.233361
+    """
     _require_tension(v.positive("l0", l0, "m"), v.positive("l1", l1, "m"), _NO_OSCILLATION)
     A = amplitude_from_speed(V0, k=k, m=m, l0=l0, l1=l1)
     return period(A, k=k, m=m, l0=l0, l1=l1)
@@ -100,6 +167,35 @@ def time_integral(z: float, *, V0: float, k: float, m: float, l0: float, l1: flo
 
     The correct form of the printed integral: ``sqrt(m/2) int_0^z ds / sqrt(K0 - V(s))`` with
     the initial kinetic energy ``K0 = m V0^2/2``.
+
+    Parameters
+    ----------
+    z : float
+        Payload position relative to the container [m], ``|z| <= A`` with ``A`` the amplitude
+        of :func:`amplitude_from_speed` (ValueError otherwise).
+    V0 : float
+        Initial relative speed [m/s], finite and non-zero (only ``V0^2`` enters).
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0 (ValueError otherwise).
+
+    Returns
+    -------
+    float
+        Time [s], >= 0. It is computed from ``|z|`` alone (the signs of ``z`` and ``V0`` are
+        not used; ``V`` is even): the time to reach ``|z|`` moving away from 0.
+
+    Examples
+    --------
+    >>> kw = dict(k=1200.0, m=0.5, l0=0.09, l1=0.09)
+    >>> A = amplitude_from_speed(1.0, **kw)
+    >>> round(4 * time_integral(A, V0=1.0, **kw) / period_from_speed(1.0, **kw), 9)
+    1.0
     """
     z = v.finite("z", z, "m")
     _require_tension(v.positive("l0", l0, "m"), v.positive("l1", l1, "m"), _NO_OSCILLATION)
@@ -116,6 +212,34 @@ def time_integral_printed(z: float, *, k: float, m: float, l0: float, l1: float)
     is ``K0* - V(s)`` with the fixed ``K0* = 2 k l1 (2 l0 - l1)`` in place of the initial
     kinetic energy: real only for ``l1 < 2 l0`` and ``|z| < sqrt(4 l0^2 - l1^2)``, and
     independent of ``V0``. Equal to :func:`time_integral` for ``V0 = sqrt(2 K0*/m)``.
+
+    Parameters
+    ----------
+    z : float
+        Upper limit of the integral [m], finite, ``|z| < sqrt(4 l0^2 - l1^2)`` (ValueError
+        otherwise).
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0 and ``< 2 l0`` (ValueError otherwise).
+
+    Returns
+    -------
+    float
+        The printed integral [s], with the sign of ``z``.
+
+    Examples
+    --------
+    >>> import math
+    >>> K0 = 2 * 1200.0 * 0.09 * (2 * 0.09 - 0.09)   # K0* = 2 k l1 (2 l0 - l1) [J]
+    >>> tp = time_integral_printed(0.05, k=1200.0, m=0.5, l0=0.09, l1=0.09)
+    >>> t = time_integral(0.05, V0=math.sqrt(2 * K0 / 0.5), k=1200.0, m=0.5, l0=0.09, l1=0.09)
+    >>> round(tp * 1e3, 6), round(t * 1e3, 6)   # ms
+    (5.682428, 5.682428)
     """
     k, l0, l1 = _check_geometry(k, l0, l1)
     m = v.positive("m", m, "kg")
@@ -136,6 +260,24 @@ def harmonic_balance_frequency(amplitude: float, *, k: float, m: float, l0: floa
     ``A`` [m]. Exact as ``A -> 0`` with pretension; for ``l1 = l0`` it is ``sqrt(3) K(1/2)/pi
     - 1 = 2.2 %`` high at small ``A``, and the neglected softening ``z^5`` term raises the
     error with ``A`` (within 5 % of :func:`period` up to ``A ~ 0.25 l1``).
+
+    Parameters
+    ----------
+    amplitude : float
+        Amplitude ``A`` [m], > 0.
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], >= l0 (ValueError otherwise).
+
+    Returns
+    -------
+    float
+        Frequency [Hz].
 
     Examples
     --------
@@ -158,6 +300,22 @@ def frequency_printed(amplitude: float, *, k: float, l0: float, l1: float) -> fl
     exactly as printed. It contains no mass, so it is not a frequency: its unit is
     N^(1/2) m^(-5/4) = kg^(1/2) m^(-3/4) s^(-1), not Hz. Real only for ``l1 <= 2 l0``
     (ValueError otherwise).
+
+    Parameters
+    ----------
+    amplitude : float
+        Amplitude ``A`` [m], > 0.
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring at ``z = 0`` [m], > 0 and ``<= 2 l0``.
+
+    Returns
+    -------
+    float
+        The printed expression [kg^(1/2) m^(-3/4) s^(-1)] (not a frequency).
 
     Examples
     --------

@@ -29,20 +29,59 @@ __all__ = [
 
 
 def symbols() -> tuple[sp.Symbol, ...]:
-    """``(e, E, h, R, nu)``: all positive except ``nu`` (real, in (-1, 1/2))."""
+    """``(e, E, h, R, nu)``: all positive except ``nu`` (real, in (-1, 1/2)).
+
+    Returns
+    -------
+    e : sympy.Symbol
+        Axial deflection [m], positive.
+    E : sympy.Symbol
+        Young's modulus [Pa], positive.
+    h : sympy.Symbol
+        Shell thickness [m], positive.
+    R : sympy.Symbol
+        Shell radius [m], positive.
+    nu : sympy.Symbol
+        Poisson ratio [-], real (the range (-1, 1/2) is not an assumption of the symbol).
+
+    Examples
+    --------
+    >>> symbols()
+    (e, E, h, R, nu)
+    """
     e, E, h, R = sp.symbols("e E h R", positive=True)
     nu = sp.Symbol("nu", real=True)
     return e, E, h, R, nu
 
 
 def x_factor() -> sp.Expr:
-    """``X = (60 (1 - nu^2)^5)^(1/4)`` [-]."""
+    """``X = (60 (1 - nu^2)^5)^(1/4)`` [-].
+
+    Returns
+    -------
+    sympy.Expr
+        ``X`` [-] in the symbol ``nu`` of :func:`symbols`.
+
+    Examples
+    --------
+    >>> nu = symbols()[4]
+    >>> sp.simplify(x_factor().subs(nu, 0) ** 4)
+    60
+    """
     nu = symbols()[4]
     return (60 * (1 - nu**2) ** 5) ** sp.Rational(1, 4)
 
 
 def energies() -> tuple[sp.Expr, sp.Expr]:
-    """The printed ``(U_I, U_II)`` [J] as SymPy expressions of ``e, E, h, R, nu``."""
+    """The printed ``(U_I, U_II)`` [J] as SymPy expressions of ``e, E, h, R, nu``.
+
+    Returns
+    -------
+    U_I : sympy.Expr
+        Phase-I energy [J] (flattened cap).
+    U_II : sympy.Expr
+        Phase-II energy [J] (buckled trough).
+    """
     e, E, h, R, nu = symbols()
     X = x_factor()
     u1 = E * sp.pi * h ** sp.Rational(5, 2) * e ** sp.Rational(3, 2) / (30 * X * R) + (
@@ -55,7 +94,15 @@ def energies() -> tuple[sp.Expr, sp.Expr]:
 
 
 def forces() -> tuple[sp.Expr, sp.Expr]:
-    """``(dU_I/de, dU_II/de)`` [N]: the upward push of the ground on the shell."""
+    """``(dU_I/de, dU_II/de)`` [N]: the upward push of the ground on the shell.
+
+    Returns
+    -------
+    F_I : sympy.Expr
+        Phase-I force magnitude [N].
+    F_II : sympy.Expr
+        Phase-II force magnitude [N].
+    """
     e = symbols()[0]
     u1, u2 = energies()
     return sp.diff(u1, e), sp.diff(u2, e)
@@ -67,6 +114,15 @@ def force_coefficients() -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     ``a`` [N/m^(1/2)] is the ``sqrt(e)`` coefficient of ``F_I``, ``b`` [N/m^2] its ``e^2``
     coefficient, ``c`` [N] the constant of ``F_II``; also checks that the ``sqrt(e)``
     coefficient of ``F_II`` is ``4 a`` (RuntimeError otherwise).
+
+    Returns
+    -------
+    a : sympy.Expr
+        ``sqrt(e)`` coefficient of ``F_I`` [N/m^(1/2)], factored.
+    b : sympy.Expr
+        ``e^2`` coefficient of ``F_I`` [N/m^2].
+    c : sympy.Expr
+        Constant of ``F_II`` [N].
 
     Examples
     --------
@@ -95,6 +151,13 @@ def critical_equation() -> tuple[sp.Expr, sp.Symbol]:
     ``U_I - U_II`` divided by ``-pi E h^3 e / (144 R)`` (that is by ``-c e``) gives
     ``g(s) = s^2 - (72/(5 X)) sqrt(s) - 1``; ``e_c = s h`` for its positive root.
 
+    Returns
+    -------
+    g : sympy.Expr
+        ``g(s)`` [-], in ``s`` and ``nu``.
+    s : sympy.Symbol
+        ``s = e/h`` [-], positive.
+
     Examples
     --------
     >>> g, s = critical_equation()
@@ -115,6 +178,11 @@ def critical_equation() -> tuple[sp.Expr, sp.Symbol]:
 
 def crossover_ratio() -> sp.Expr:
     """``e_x / h`` with ``a sqrt(e_x) = b e_x^2``: ``(a/b)^(2/3) / h = (12/(5 X))^(2/3)``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``e_x / h`` [-], in ``nu`` only.
 
     Examples
     --------

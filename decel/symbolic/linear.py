@@ -72,7 +72,53 @@ __all__ = [
 
 
 class Symbols(NamedTuple):
-    """The symbols of the model: parameters, state, linear stiffnesses, ``lam``."""
+    """The symbols of the model: parameters, state, linear stiffnesses, ``lam``.
+
+    Attributes
+    ----------
+    M : sympy.Symbol
+        Container mass [kg].
+    m : sympy.Symbol
+        Payload mass [kg].
+    g : sympy.Symbol
+        Gravitational acceleration [m/s^2].
+    k : sympy.Symbol
+        Stiffness of each of the four springs [N/m]; in :func:`char_poly_printed`, the
+        printed polynomial's ``k``.
+    l0 : sympy.Symbol
+        Rest length of each spring [m].
+    l1 : sympy.Symbol
+        Length of each spring at ``z = 0`` [m].
+    L0 : sympy.Symbol
+        Height of the container's centre of mass above its lowest point [m]; the contact
+        deflection is ``e = L0 - Z``.
+    a : sympy.Symbol
+        Coefficient of ``sqrt(e)`` in the contact force [N/m^(1/2)].
+    K : sympy.Symbol
+        Linear contact stiffness [N/m].
+    b : sympy.Symbol
+        Coefficient of ``e^2`` in the contact force [N/m^2].
+    A : sympy.Symbol
+        Stokes damping of the container [N s/m] (a rate [1/s] in :func:`char_poly_printed`).
+    alpha : sympy.Symbol
+        Viscous damping of the payload [N s/m] (a rate [1/s] in :func:`char_poly_printed`).
+    Z : sympy.Symbol
+        Container height [m].
+    Zd : sympy.Symbol
+        Container velocity [m/s].
+    z : sympy.Symbol
+        Payload position relative to the container [m].
+    zd : sympy.Symbol
+        Its rate [m/s].
+    kc : sympy.Symbol
+        Linear contact stiffness ``C'(e_eq)`` [N/m] (SymPy name ``k_c``).
+    ks : sympy.Symbol
+        Linear suspension stiffness ``-f'(z_eq)`` [N/m] (SymPy name ``k_s``).
+    eps : sympy.Symbol
+        The printed polynomial's "epsilon" [N/m] (SymPy name ``epsilon``).
+    lam : sympy.Symbol
+        Eigenvalue [1/s] (SymPy name ``lambda``).
+    """
 
     M: sp.Symbol
     m: sp.Symbol
@@ -97,7 +143,15 @@ class Symbols(NamedTuple):
 
 
 def symbols() -> Symbols:
-    """Fresh :class:`Symbols` (masses, lengths, ``g``, ``k``, ``a`` positive; dampers >= 0)."""
+    """Fresh :class:`Symbols` (masses, lengths, ``g``, ``k``, ``a`` positive; dampers >= 0).
+
+    Returns
+    -------
+    Symbols
+        ``M, m, g, k, l0, l1, L0, a`` positive; ``K, b, A, alpha`` nonnegative; the state
+        ``Z, Zd, z, zd`` real; ``kc, ks, eps`` positive; ``lam`` without assumptions. Units
+        as listed in :class:`Symbols`.
+    """
     M, m, g, k, l0, l1, L0, a = sp.symbols("M m g k l0 l1 L0 a", positive=True)
     K, b, A, alpha = sp.symbols("K b A alpha", nonnegative=True)
     Z, Zd, z, zd = sp.symbols("Z Zd z zd", real=True)
@@ -107,19 +161,53 @@ def symbols() -> Symbols:
 
 
 def spring_force(s: Symbols) -> sp.Expr:
-    """``f(z)`` [N] in the symbols ``s``."""
+    """``f(z)`` [N] in the symbols ``s``.
+
+    Parameters
+    ----------
+    s : Symbols
+        The model symbols (:func:`symbols`).
+
+    Returns
+    -------
+    sympy.Expr
+        ``f(z)`` [N] (up positive) in ``s.z``, ``s.k``, ``s.l0``, ``s.l1``.
+    """
     r = sp.sqrt(s.z**2 + s.l1**2)
     return -4 * s.k * s.z * (r - s.l0) / r
 
 
 def contact_force(s: Symbols) -> sp.Expr:
-    """Phase-I elastic contact force ``C(L0 - Z)`` [N] in the symbols ``s``."""
+    """Phase-I elastic contact force ``C(L0 - Z)`` [N] in the symbols ``s``.
+
+    Parameters
+    ----------
+    s : Symbols
+        The model symbols (:func:`symbols`).
+
+    Returns
+    -------
+    sympy.Expr
+        ``C(e) = a sqrt(e) + K e + b e^2`` [N] (up positive) with ``e = L0 - Z``.
+    """
     e = s.L0 - s.Z
     return s.a * sp.sqrt(e) + s.K * e + s.b * e**2
 
 
 def stiffnesses(s: Symbols) -> tuple[sp.Expr, sp.Expr]:
     """``(kc, ks) = (C'(e), -f'(z))`` [N/m] as functions of ``Z`` and ``z``.
+
+    Parameters
+    ----------
+    s : Symbols
+        The model symbols (:func:`symbols`).
+
+    Returns
+    -------
+    kc : sympy.Expr
+        Contact stiffness ``C'(e) = -dC/dZ`` [N/m], in ``s.Z``.
+    ks : sympy.Expr
+        Suspension stiffness ``-f'(z)`` [N/m], in ``s.z``.
 
     Examples
     --------
@@ -156,6 +244,20 @@ def _newton(s: Symbols, variant: str, C: sp.Expr, F: sp.Expr) -> tuple[sp.Expr, 
 def equations_of_motion(variant: str, s: Symbols | None = None) -> tuple[sp.Expr, sp.Expr]:
     """``(Z'', z'')`` [m/s^2] of ``variant`` in phase-I contact, explicit in state and parameters.
 
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (module docstring; ValueError otherwise).
+    s : Symbols, optional
+        The model symbols; fresh :func:`symbols` if None.
+
+    Returns
+    -------
+    Zdd : sympy.Expr
+        Container acceleration ``Z''`` [m/s^2].
+    zdd : sympy.Expr
+        Relative payload acceleration ``z''`` [m/s^2].
+
     Examples
     --------
     >>> s = symbols()
@@ -171,6 +273,17 @@ def equilibrium_conditions(variant: str) -> dict[str, sp.Expr]:
     """Rest conditions of ``variant``: the forces ``{"C": C(e_eq), "f": f(z_eq)}`` [N].
 
     Solves ``Z'' = z'' = 0`` at ``Z' = z' = 0`` for the two force values.
+
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (ValueError otherwise).
+
+    Returns
+    -------
+    dict of str to sympy.Expr
+        ``"C"``: the contact force at rest [N]; ``"f"``: the spring force at rest [N]; in
+        the symbols of a fresh :func:`symbols`.
 
     Examples
     --------
@@ -192,7 +305,22 @@ def _state_jacobian(s: Symbols, Zdd: sp.Expr, zdd: sp.Expr) -> sp.Matrix:
 
 
 def jacobian(variant: str, s: Symbols | None = None) -> sp.Matrix:
-    """Full 4x4 Jacobian [SI] of ``(Z', Z'', z', z'')`` w.r.t. ``(Z, Z', z, z')``, any state."""
+    """Full 4x4 Jacobian [SI] of ``(Z', Z'', z', z'')`` w.r.t. ``(Z, Z', z, z')``, any state.
+
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (ValueError otherwise).
+    s : Symbols, optional
+        The model symbols; fresh :func:`symbols` if None.
+
+    Returns
+    -------
+    sympy.Matrix
+        4x4 Jacobian in the state and the parameters of ``s``; entry ``(i, j)`` is
+        ``d y_i' / d y_j`` in [unit of y_i / (unit of y_j s)], e.g. [1/s^2] for
+        ``d Z'' / d Z`` and [1/s] for ``d Z'' / d Z'``.
+    """
     s = s or symbols()
     return sp.simplify(_state_jacobian(s, *equations_of_motion(variant, s)))
 
@@ -202,6 +330,18 @@ def linear_jacobian(variant: str, s: Symbols | None = None) -> sp.Matrix:
 
     Built with unknown force functions ``C(Z)``, ``f(z)``; their slopes are replaced by
     ``dC/dZ = -kc`` and ``df/dz = -ks``.
+
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (ValueError otherwise).
+    s : Symbols, optional
+        The model symbols; fresh :func:`symbols` if None.
+
+    Returns
+    -------
+    sympy.Matrix
+        4x4 Jacobian in ``kc, ks, M, m, A, alpha``; entry units as in :func:`jacobian`.
 
     Examples
     --------
@@ -217,13 +357,42 @@ def linear_jacobian(variant: str, s: Symbols | None = None) -> sp.Matrix:
 
 
 def is_block_triangular(variant: str) -> bool:
-    """True when the payload rows of :func:`linear_jacobian` do not depend on ``Z, Z'``."""
+    """True when the payload rows of :func:`linear_jacobian` do not depend on ``Z, Z'``.
+
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (ValueError otherwise).
+
+    Returns
+    -------
+    bool
+        Whether rows 2, 3 of the Jacobian are zero in columns 0, 1.
+
+    Examples
+    --------
+    >>> is_block_triangular("paper")
+    True
+    """
     J = linear_jacobian(variant)
     return all(sp.simplify(J[i, j]) == 0 for i in (2, 3) for j in (0, 1))
 
 
 def block_polys(variant: str) -> tuple[sp.Expr, sp.Expr]:
-    """Characteristic polynomials ``det(lam I - J_ii)`` of the two diagonal 2x2 blocks."""
+    """Characteristic polynomials ``det(lam I - J_ii)`` of the two diagonal 2x2 blocks.
+
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (ValueError otherwise).
+
+    Returns
+    -------
+    container : sympy.Expr
+        Polynomial of the container block ``(Z, Z')`` [1/s^2], quadratic in ``lam``.
+    payload : sympy.Expr
+        Polynomial of the payload block ``(z, z')`` [1/s^2], quadratic in ``lam``.
+    """
     s = symbols()
     J = linear_jacobian(variant, s)
     eye = sp.eye(2)
@@ -233,6 +402,18 @@ def block_polys(variant: str) -> tuple[sp.Expr, sp.Expr]:
 
 def char_poly(variant: str, s: Symbols | None = None) -> sp.Poly:
     """``det(lam I - J)`` of :func:`linear_jacobian` as a monic quartic in ``lam``.
+
+    Parameters
+    ----------
+    variant : {"paper", "consistent"}
+        Model variant (ValueError otherwise).
+    s : Symbols, optional
+        The model symbols; fresh :func:`symbols` if None.
+
+    Returns
+    -------
+    sympy.Poly
+        Monic quartic in ``s.lam`` [1/s^4], coefficients in ``kc, ks, M, m, A, alpha``.
 
     Examples
     --------
@@ -250,6 +431,26 @@ def char_poly_printed(s: Symbols | None = None, *, corrected: bool = False) -> s
 
     ``-k eps/M^2 + [lam (alpha + lam) + (m/M)(1 + m/M)(k/m)] (eps/M + A lam + lam^2)``;
     ``corrected=True`` puts ``(1 + m/M)(k/m)`` in place of ``(m/M)(1 + m/M)(k/m)``.
+
+    Parameters
+    ----------
+    s : Symbols, optional
+        The model symbols; fresh :func:`symbols` if None.
+    corrected : bool, optional
+        Use the corrected stiffness term (above).
+
+    Returns
+    -------
+    sympy.Poly
+        Quartic in ``s.lam``. It has the unit [1/s^4] only if the printed ``A`` and
+        ``alpha`` are rates [1/s] (see :func:`damping_residual`); ``k``, ``eps`` [N/m],
+        ``M``, ``m`` [kg].
+
+    Examples
+    --------
+    >>> s = symbols()
+    >>> char_poly_printed(s).LC()
+    1
     """
     s = s or symbols()
     lam, M, m, k, eps = s.lam, s.M, s.m, s.k, s.eps
@@ -263,6 +464,16 @@ def printed_undamped_difference(*, corrected: bool) -> sp.Expr:
 
     Zero for ``corrected=True``; for the form as printed it is
     ``(M - m)(M + m) ks (M lam^2 + kc) / (M^3 m)``, zero only for ``m = M``.
+
+    Parameters
+    ----------
+    corrected : bool
+        Compare with the corrected printed polynomial (True) or the one as printed (False).
+
+    Returns
+    -------
+    sympy.Expr
+        The difference [1/s^4], factored.
 
     Examples
     --------
@@ -280,6 +491,12 @@ def damping_residual() -> sp.Expr:
     """Consistent minus corrected printed polynomial under the rate reading [1/s^4].
 
     Printed ``A -> A/M``, ``alpha -> alpha (M + m)/(M m)``, ``eps -> kc``, ``k -> ks``.
+
+    Returns
+    -------
+    sympy.Expr
+        The residual [1/s^4], expanded, in ``lam``, ``kc``, ``ks``, ``M``, ``m``, ``A``,
+        ``alpha`` (``A``, ``alpha`` [N s/m]).
 
     Examples
     --------
@@ -301,6 +518,20 @@ def damping_reading_equations() -> tuple[dict[int, sp.Expr], tuple[sp.Symbol, sp
 
     Returns ``({power: consistent coefficient - printed coefficient}, (A_p, alpha_p))`` with
     ``eps = kc``, ``k = ks`` and the corrected stiffness term; powers 3, 2, 1 of ``lam``.
+
+    Returns
+    -------
+    equations : dict of int to sympy.Expr
+        For ``n`` in 3, 2, 1: the difference of the ``lam**n`` coefficients [1/s^(4-n)], as a
+        single fraction.
+    unknowns : tuple of sympy.Symbol
+        ``(A_p, alpha_p)``, the printed dampers read as rates [1/s].
+
+    Examples
+    --------
+    >>> eqs, unknowns = damping_reading_equations()
+    >>> sorted(eqs), unknowns
+    ([1, 2, 3], (A_p, alpha_p))
     """
     s = symbols()
     Ap, alp = sp.symbols("A_p alpha_p")
@@ -317,6 +548,17 @@ def damping_reading_solutions(powers: tuple[int, ...] = (3, 2, 1)) -> list[dict]
     """Solutions ``(A_p, alpha_p)`` that match the coefficients of ``lam**n`` for ``powers``.
 
     Empty for all three powers: no reading of the printed dampers fits the damped model.
+
+    Parameters
+    ----------
+    powers : tuple of int, optional
+        Powers ``n`` of ``lam`` to match, a subset of ``(3, 2, 1)``.
+
+    Returns
+    -------
+    list of dict
+        ``sympy.solve`` solutions, each ``{A_p: ..., alpha_p: ...}`` [1/s] (or fewer keys
+        when one stays free); empty if none.
 
     Examples
     --------

@@ -67,6 +67,22 @@ def energy_densities(theory: str) -> tuple[sp.Expr, sp.Expr, tuple[sp.Function, 
     ``fields`` are ``(u, w)`` (classical) or ``(u, w, psi)`` (shear), functions of theta.
     ``T`` multiplies ``Omega^2`` (harmonic motion).
 
+    Parameters
+    ----------
+    theory : {"classical", "shear"}
+        Shell theory (ValueError otherwise).
+
+    Returns
+    -------
+    V : sympy.Expr
+        Strain energy per unit area [-], in units of ``C`` (lengths in units of ``R``), in
+        the fields and the symbols ``nu``, ``tau`` (and ``kappa``).
+    T : sympy.Expr
+        Kinetic energy per unit area divided by ``Omega^2`` [-], same units.
+    fields : tuple of sympy.Function
+        The displacement fields [-] (in units of ``R``; ``psi`` a rotation [rad]), applied
+        to the colatitude ``theta`` [rad].
+
     Examples
     --------
     >>> V, T, fields = energy_densities("classical")
@@ -125,6 +141,18 @@ def modal_equations(theory: str) -> tuple[sp.Expr, ...]:
     Equation i is the Euler-Lagrange expression of field i divided by ``sin(theta) f'`` (u,
     psi) or ``sin(theta) f`` (w); a ValueError is raised if the division leaves any theta.
 
+    Parameters
+    ----------
+    theory : {"classical", "shear"}
+        Shell theory (ValueError otherwise).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        One expression per field [-] (2 classical, 3 shear), linear in the amplitudes
+        ``U, W`` (and ``Psi``), in ``L``, ``nu``, ``tau``, ``Omega2`` (and ``kappa``).
+        Cached: repeated calls return the same tuple.
+
     Examples
     --------
     >>> eqs = modal_equations("classical")
@@ -156,6 +184,19 @@ def stiffness_mass(theory: str) -> tuple[sp.Matrix, sp.Matrix]:
 
     ``diag(L, 1[, L]) K`` is symmetric (the Galerkin norms of ``f'`` and ``f``).
 
+    Parameters
+    ----------
+    theory : {"classical", "shear"}
+        Shell theory (ValueError otherwise).
+
+    Returns
+    -------
+    K : sympy.Matrix
+        Stiffness matrix [-], 2x2 (classical) or 3x3 (shear), in ``L``, ``nu``, ``tau``
+        (and ``kappa``).
+    M : sympy.Matrix
+        Mass matrix [-], of the same size. Both cached.
+
     Examples
     --------
     >>> K, M = stiffness_mass("shear")
@@ -177,6 +218,17 @@ def stiffness_mass(theory: str) -> tuple[sp.Matrix, sp.Matrix]:
 def frequency_polynomial(theory: str) -> sp.Poly:
     """``det(Omega2 M - K)`` as a Poly in ``Omega2``; leading coefficient ``det M > 0``.
 
+    Parameters
+    ----------
+    theory : {"classical", "shear"}
+        Shell theory (ValueError otherwise).
+
+    Returns
+    -------
+    sympy.Poly
+        Polynomial [-] in ``Omega2`` of degree 2 (classical) or 3 (shear), coefficients in
+        ``L``, ``nu``, ``tau`` (and ``kappa``). Cached.
+
     Examples
     --------
     >>> frequency_polynomial("classical").degree(), frequency_polynomial("shear").degree()
@@ -188,6 +240,16 @@ def frequency_polynomial(theory: str) -> sp.Poly:
 
 def coefficients(theory: str) -> tuple[sp.Expr, ...]:
     """Coefficients of :func:`frequency_polynomial`, highest power of ``Omega2`` first.
+
+    Parameters
+    ----------
+    theory : {"classical", "shear"}
+        Shell theory (ValueError otherwise).
+
+    Returns
+    -------
+    tuple of sympy.Expr
+        The 3 (classical) or 4 (shear) coefficients [-], each factored.
 
     Examples
     --------
@@ -202,6 +264,16 @@ def breathing_omega2(theory: str) -> sp.Expr:
     """``Omega^2`` of the n = 0 breathing mode: ``K_ww / M_ww`` at ``L = 0``.
 
     For n = 0, ``f' = 0``, so u and psi vanish and only the w equation is left.
+
+    Parameters
+    ----------
+    theory : {"classical", "shear"}
+        Shell theory (ValueError otherwise).
+
+    Returns
+    -------
+    sympy.Expr
+        ``Omega^2`` [-] of the breathing mode, in ``nu``.
 
     Examples
     --------

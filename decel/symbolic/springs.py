@@ -31,7 +31,23 @@ __all__ = [
 
 
 def symbols() -> tuple[sp.Symbol, ...]:
-    """The symbols ``(z, k, m, l0, l1, g)``: ``z`` real, the others positive."""
+    """The symbols ``(z, k, m, l0, l1, g)``: ``z`` real, the others positive.
+
+    Returns
+    -------
+    z : sympy.Symbol
+        Payload position relative to the container [m], real.
+    k : sympy.Symbol
+        Stiffness of each of the four springs [N/m], positive.
+    m : sympy.Symbol
+        Payload mass [kg], positive.
+    l0 : sympy.Symbol
+        Rest length of each spring [m], positive.
+    l1 : sympy.Symbol
+        Length of each spring at ``z = 0`` [m], positive.
+    g : sympy.Symbol
+        Gravitational acceleration [m/s^2], positive.
+    """
     z = sp.Symbol("z", real=True)
     k, m, l0, l1, g = sp.symbols("k m l0 l1 g", positive=True)
     return z, k, m, l0, l1, g
@@ -39,6 +55,11 @@ def symbols() -> tuple[sp.Symbol, ...]:
 
 def force_expr() -> sp.Expr:
     """``f(z)`` [N] as a SymPy expression of ``z, k, l0, l1``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``f(z)`` [N] (up positive) in the symbols of :func:`symbols`.
 
     Examples
     --------
@@ -52,7 +73,19 @@ def force_expr() -> sp.Expr:
 
 
 def potential_expr() -> sp.Expr:
-    """``V(z) = 2 k (sqrt(z^2 + l1^2) - l0)^2 - 2 k (l1 - l0)^2`` [J], ``f = -V'``."""
+    """``V(z) = 2 k (sqrt(z^2 + l1^2) - l0)^2 - 2 k (l1 - l0)^2`` [J], ``f = -V'``.
+
+    Returns
+    -------
+    sympy.Expr
+        ``V(z)`` [J] in the symbols of :func:`symbols`.
+
+    Examples
+    --------
+    >>> z = symbols()[0]
+    >>> sp.simplify(force_expr() + sp.diff(potential_expr(), z))
+    0
+    """
     z, k, _, l0, l1, _ = symbols()
     s = sp.sqrt(z**2 + l1**2)
     return 2 * k * (s - l0) ** 2 - 2 * k * (l1 - l0) ** 2
@@ -60,6 +93,16 @@ def potential_expr() -> sp.Expr:
 
 def force_series(order: int = 7) -> sp.Expr:
     """Taylor polynomial of ``f(z)`` about ``z = 0`` through ``z**order`` (no O-term).
+
+    Parameters
+    ----------
+    order : int, optional
+        Highest power of ``z`` kept [-], an integer >= 1 (ValueError otherwise).
+
+    Returns
+    -------
+    sympy.Expr
+        The Taylor polynomial [N] in ``z``, ``k``, ``l0``, ``l1``; only odd powers of ``z``.
 
     Examples
     --------
@@ -77,6 +120,16 @@ def force_series_printed() -> sp.Expr:
     """The series exactly as printed (Eq. "seriesForceSprings"), without its O-term.
 
     ``-4 k (1 - l0/l1) z - 2 k l0 z^3 / l1^3 + 3 k l0 z^5 / (2 l1^5)``.
+
+    Returns
+    -------
+    sympy.Expr
+        The printed series [N] in ``z``, ``k``, ``l0``, ``l1``.
+
+    Examples
+    --------
+    >>> sp.expand(force_series(5) - force_series_printed())   # right through z^5
+    0
     """
     z, k, _, l0, l1, _ = symbols()
     return (
@@ -93,6 +146,12 @@ def quartic_coefficients() -> list[sp.Expr]:
     gives ``(z^2 + l1^2)(4 k z + m g)^2 - 16 k^2 l0^2 z^2 = 0``, divided here by ``16 k^2``.
     Squaring also admits the roots of ``s (4 k z + m g) = -4 k l0 z`` (the spring length
     ``-s``), which lie in ``-m g/(4 k) < z < 0``; the physical root has ``z < -m g/(4 k)``.
+
+    Returns
+    -------
+    list of sympy.Expr
+        The 5 coefficients, highest power of ``z`` first; that of ``z^j`` is in [m^(4-j)]
+        (the leading one is 1).
 
     Examples
     --------
@@ -112,6 +171,13 @@ def equilibrium_small_limits() -> tuple[sp.Expr, sp.Expr]:
     Dominant balance: the lowest non-vanishing term ``c_n z^n`` of the series equals ``m g``
     and ``z < 0``. With pretension ``n = 1``; for ``l1 = l0`` the linear term vanishes and
     ``n = 3``.
+
+    Returns
+    -------
+    linear : sympy.Expr
+        ``-m g / (4 k (1 - l0/l1))`` [m], the limit with pretension.
+    cubic : sympy.Expr
+        ``-(m g l0^2 / (2 k))^(1/3)`` [m], the limit for ``l1 = l0``.
 
     Examples
     --------

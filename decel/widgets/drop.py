@@ -40,7 +40,27 @@ _MM = 1e3  # m -> mm
 
 @dataclass(frozen=True)
 class Control:
-    """One slider: name (a DropParams field or an explorer setting), label, unit, bounds, step."""
+    """One slider: name (a DropParams field or an explorer setting), label, unit, bounds, step.
+
+    Attributes
+    ----------
+    name : str
+        Key of the control's value: in the drop explorer a
+        :class:`~decel.model.params.DropParams` field or an explorer setting (``H``,
+        ``t_end``, ``R_in``, ``h_p``); in the small explorers an input of
+        :mod:`decel.widgets.small`.
+    label : str
+        Text shown beside the slider.
+    unit : str
+        Unit of ``lo``, ``hi``, ``step`` and ``default``, e.g. ``"N/m"``.
+    lo, hi : float
+        Bounds of the slider [unit]; for a log slider (``E`` of the shell explorer) the
+        exponents of ten [-].
+    step : float
+        Step of the slider [unit] (an exponent step for a log slider [-]).
+    default : float
+        Start value [unit].
+    """
     name: str
     label: str
     unit: str
@@ -76,7 +96,15 @@ _FIELDS = ("M", "m", "k", "l0", "l1", "a", "K", "A", "Delta", "alpha", "delta")
 
 
 def default_values() -> dict[str, object]:
-    """Every control's default: sliders, ``variant`` and ``payload_start``."""
+    """Every control's default: sliders, ``variant`` and ``payload_start``.
+
+    Returns
+    -------
+    dict of str to object
+        Name -> default: every slider of :data:`DROP_CONTROLS` (a float in its ``unit``),
+        ``"variant"`` (``"consistent"``), ``"payload_start"`` (``"equilibrium"``) and
+        ``"ground"`` (:data:`NO_GROUND`).
+    """
     out: dict[str, object] = {c.name: c.default for c in DROP_CONTROLS}
     out["variant"] = "consistent"
     out["payload_start"] = "equilibrium"
@@ -86,7 +114,13 @@ def default_values() -> dict[str, object]:
 
 def ground_choices() -> tuple[str, ...]:
     """``NO_GROUND`` and the grounds of :mod:`decel.paper.grounds` (only ``NO_GROUND`` without
-    it)."""
+    it).
+
+    Returns
+    -------
+    tuple of str
+        :data:`NO_GROUND` first, then the names of :data:`decel.paper.grounds.GROUNDS`.
+    """
     return (NO_GROUND, *GROUNDS)
 
 
@@ -95,6 +129,27 @@ class DropData:
     """One explorer update: the simulated drop (None if it failed) and its readout numbers.
     ``peak_payload_g`` [g], ``impact_duration`` [s] (None: still in contact at ``t_end``),
     ``rattle_limit`` [m], ``max_abs_z`` [m], ``hits_wall`` (bool), ``error`` (message or None).
+
+    Attributes
+    ----------
+    values : mapping of str to object
+        Every control value of the drop (:func:`default_values` updated by the given ones).
+    result : decel.solvers.drop.DropResult or None
+        The simulated drop; None if the solver failed.
+    peak_payload_g : float
+        Peak payload acceleration ``|Z'' + z''|`` [g]; NaN if the drop failed.
+    peak_container_g : float
+        Peak container acceleration ``|Z''|`` [g]; NaN if the drop failed.
+    impact_duration : float or None
+        Duration of the first contact [s]; None if it has not ended by ``t_end`` (or failed).
+    rattle_limit : float
+        ``R_in - h_p / 2``, the largest ``|z|`` before the payload touches the wall [m].
+    max_abs_z : float
+        Largest ``|z|`` of the drop [m]; NaN if the drop failed.
+    hits_wall : bool
+        Whether ``max_abs_z`` reaches ``rattle_limit``.
+    error : str or None
+        The solver's message if the drop failed, else None.
     """
     values: Mapping[str, object]
     result: DropResult | None
@@ -128,6 +183,23 @@ def compute_drop(values: Mapping[str, object], base: DropParams | None = None) -
     A drop the model cannot finish (the shell bottoming out) gives ``result=None`` and the
     solver's message in ``error``; invalid values raise ValueError as ``DropParams`` does.
 
+    Parameters
+    ----------
+    values : mapping of str to object
+        Control values by name: the sliders of :data:`DROP_CONTROLS` in their units (``H`` [m],
+        ``M``, ``m`` [kg], ``k``, ``K`` [N/m], ``l0``, ``l1`` [m], ``a`` [N/m^(1/2)], ``A``,
+        ``alpha`` [N s/m], ``Delta``, ``delta`` [N], ``t_end`` [s], ``R_in``, ``h_p`` [m]) and
+        ``"variant"``, ``"payload_start"``, ``"ground"``; missing names take
+        :func:`default_values`.
+    base : decel.model.params.DropParams or None, optional
+        Gives the fields that have no control (``L0``, ``b``, ``c``, ``e_c``, ``B``, ``Ba``,
+        ``gap``, ``g``); None (default): ``DropParams()``.
+
+    Returns
+    -------
+    DropData
+        The drop and its readout numbers.
+
     Examples
     --------
     >>> d = compute_drop(default_values())
@@ -156,7 +228,19 @@ def compute_drop(values: Mapping[str, object], base: DropParams | None = None) -
 
 
 def readout_html(data: DropData) -> str:
-    """The readout as a short HTML fragment (one line per number)."""
+    """The readout as a short HTML fragment (one line per number).
+
+    Parameters
+    ----------
+    data : DropData
+        The drop to report, from :func:`compute_drop`.
+
+    Returns
+    -------
+    str
+        Peak accelerations [g], first impact duration [ms] and the wall check (``max |z|`` and
+        the rattle limit [mm]); or the error message of a failed drop.
+    """
     if data.error is not None:
         return f"<b>No result:</b> {escape(data.error)}"
     dur = ("still in contact at t_end" if data.impact_duration is None

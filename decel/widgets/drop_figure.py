@@ -41,6 +41,19 @@ def nice_limits(lo: float, hi: float) -> tuple[float, float]:
     so that small changes of the data keep the same axis limits (a value within 1e-9 of a
     step past a multiple counts as on it: floating-point noise).
 
+    Parameters
+    ----------
+    lo, hi : float
+        The data range, ``lo <= hi``, in the axis' unit.
+
+    Returns
+    -------
+    lo : float
+        The widened lower limit, in the same unit.
+    hi : float
+        The widened upper limit, in the same unit; a point or a vanishing span is first
+        widened to about its own size (or to 1 at 0).
+
     Examples
     --------
     >>> nice_limits(-0.13, 0.87)
@@ -68,6 +81,33 @@ class DropFigure:
     inside and fill at least 60 % of the span, so most updates keep them: then the cached
     background (axes, ticks, legends) is restored and only the lines are drawn (blitting); a
     full redraw happens only when a limit changes.
+
+    Parameters
+    ----------
+    width, height : float, optional
+        Size of the figure, default 7 x 6.6 [in].
+    dpi : float, optional
+        Resolution, default 72 [dots per inch].
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure, with its own Agg canvas.
+    canvas : matplotlib.backends.backend_agg.FigureCanvasAgg
+        The canvas it is drawn on.
+    axes : tuple of matplotlib.axes.Axes
+        The three panels, sharing the time axis [ms]: positions [mm], accelerations [g],
+        energies [J].
+    lines : dict of str to matplotlib.lines.Line2D
+        The updated lines by key: ``"container"`` (``Z - L0``), ``"payload"`` (``z``),
+        ``"container_acc"``, ``"payload_acc"``, ``"kinetic"``, ``"potential"``, ``"shell"``,
+        ``"dissipated"`` and ``"sum"``.
+    limits : list of matplotlib.lines.Line2D
+        The two horizontal lines at ``+- rattle_limit`` [mm] in the position panel.
+    message : matplotlib.text.Text
+        The note shown in the acceleration panel when a drop failed.
+    full_redraws : int
+        Number of full draws so far (the other updates were blitted) [-].
 
     Examples
     --------
@@ -115,7 +155,13 @@ class DropFigure:
 
     def key_html(self) -> str:
         """The colour key of the lines as HTML (kept out of the figure: legends are slow to
-        draw, and this key never changes)."""
+        draw, and this key never changes).
+
+        Returns
+        -------
+        str
+            One line per panel, each line's colour and style beside its label.
+        """
 
         marks = {"--": "- -", ":": "&#183;&#183;&#183;"}
         rows = []
@@ -131,7 +177,13 @@ class DropFigure:
         return [*self.lines.values(), *self.limits, self.message]
 
     def render(self, data: DropData) -> None:
-        """Replace the line data with ``data`` (a failed drop empties the lines) and draw."""
+        """Replace the line data with ``data`` (a failed drop empties the lines) and draw.
+
+        Parameters
+        ----------
+        data : decel.widgets.drop.DropData
+            The drop to draw, from :func:`decel.widgets.drop.compute_drop`.
+        """
         r = data.result
         self.message.set_text("")
         if r is None:
@@ -184,7 +236,13 @@ class DropFigure:
             self.figure.draw_artist(artist)
 
     def png(self) -> bytes:
-        """The current drawing as PNG bytes (fast zlib level; no pyplot state)."""
+        """The current drawing as PNG bytes (fast zlib level; no pyplot state).
+
+        Returns
+        -------
+        bytes
+            The PNG image of the figure, ``width x height`` in pixels at ``dpi``.
+        """
 
         buf = BytesIO()
         w, h = self.canvas.get_width_height()

@@ -47,7 +47,20 @@ _SLIDER_WIDTH = "430px"  # width of a slider row [CSS]
 
 
 def slider(c: Control, value: float | None = None):
-    """A bounded, non-continuous ``FloatSlider`` for ``c`` (bounds widened to hold ``value``)."""
+    """A bounded, non-continuous ``FloatSlider`` for ``c`` (bounds widened to hold ``value``).
+
+    Parameters
+    ----------
+    c : decel.widgets.drop.Control
+        The control: label, unit, bounds, step and default.
+    value : float or None, optional
+        Start value [``c.unit``]; None (default): ``c.default``.
+
+    Returns
+    -------
+    ipywidgets.FloatSlider
+        The slider, its description ``"label [unit]"``, updating only on release.
+    """
     value = c.default if value is None else float(value)
     digits = max(0, -math.floor(math.log10(c.step)))
     return w.FloatSlider(
@@ -69,14 +82,18 @@ def _start_values(base: DropParams | None) -> dict[str, float]:
 
 def drop_explorer(base: DropParams | None = None):
     """The drop explorer: sliders for the drop, figure and readout, updated on every change.
+
     Parameters
     ----------
-    base : the drop whose other fields (L0, b, c, e_c, B, Ba, gap, g) are kept and whose
-        slider fields give the start values; default ``DropParams()`` (energy-balance set).
+    base : decel.model.params.DropParams or None, optional
+        The drop whose other fields (L0, b, c, e_c, B, Ba, gap, g) are kept and whose slider
+        fields give the start values (``H = V0^2 / (2 g)`` [m] for the drop height); None
+        (default): ``DropParams()`` (energy-balance set).
 
     Returns
     -------
-    ipywidgets.VBox with the handles listed in the module docstring.
+    ipywidgets.VBox
+        The explorer, with the handles listed in the module docstring.
 
     Examples
     --------
@@ -119,6 +136,12 @@ def shell_modes_explorer():
     Starts at the printed container (``decel.paper.presets.PRINTED_SHELL``); E is on a log
     slider. Returns an ``ipywidgets.VBox`` with the handles of :func:`drop_explorer`.
 
+    Returns
+    -------
+    ipywidgets.VBox
+        The explorer: sliders E [Pa] (log), h [m], R [m], rho [kg/m^3], nu [-] and a
+        ``theory`` dropdown; the figure shows the three branches [Hz] against ``n``.
+
     Examples
     --------
     >>> box = shell_modes_explorer()
@@ -156,6 +179,12 @@ def shell_modes_explorer():
 def spring_force_explorer():
     """The spring force ``f(z)`` [N] over the pretension ``l1 / l0`` (and k, l0).
     Returns an ``ipywidgets.VBox`` with the handles of :func:`drop_explorer`.
+
+    Returns
+    -------
+    ipywidgets.VBox
+        The explorer: sliders k [N/m], l0 [m] and ``ratio`` = l1 / l0 [-]; the figure shows
+        ``f``, its linear part and the unpretensioned force [N] against ``z`` [mm].
 
     Examples
     --------

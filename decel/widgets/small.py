@@ -51,6 +51,18 @@ def compute_shell_modes(values: Mapping[str, object]) -> dict[str, object]:
     """Mode frequencies [Hz]: ``{"n": 0..N_MODES, "table": branch x n, "theory": ...}``.
     ``values``: E [Pa], h [m], R [m], rho [kg/m^3], nu [-], theory ("classical"/"shear").
 
+    Parameters
+    ----------
+    values : mapping of str to object
+        ``"E"`` [Pa], ``"h"`` [m], ``"R"`` [m], ``"rho"`` [kg/m^3], ``"nu"`` [-] and
+        ``"theory"`` (``"classical"`` or ``"shear"``).
+
+    Returns
+    -------
+    dict of str to object
+        ``"n"``: the mode indices ``0 .. N_MODES`` [-]; ``"table"``: the frequencies [Hz],
+        branch x n (:func:`decel.shell.mode_table`); ``"theory"``: the theory used.
+
     Examples
     --------
     >>> d = compute_shell_modes({"E": 2e11, "h": 0.1, "R": 2.5, "rho": 7800.0, "nu": 0.3,
@@ -65,7 +77,18 @@ def compute_shell_modes(values: Mapping[str, object]) -> dict[str, object]:
 
 
 def shell_readout(data: Mapping[str, object]) -> str:
-    """HTML: the breathing mode (n = 0) and the lowest bending mode (n = 2) [Hz]."""
+    """HTML: the breathing mode (n = 0) and the lowest bending mode (n = 2) [Hz].
+
+    Parameters
+    ----------
+    data : mapping of str to object
+        The output of :func:`compute_shell_modes`.
+
+    Returns
+    -------
+    str
+        The two frequencies [Hz] and the theory, as HTML.
+    """
     t = data["table"]
     return (f"breathing mode n = 0: <b>{t[0, 0]:.4g} Hz</b><br>"
             f"lowest bending mode n = 2: <b>{t[0, 2]:.4g} Hz</b> ({data['theory']} theory)")
@@ -75,6 +98,17 @@ def compute_spring_force(values: Mapping[str, object]) -> dict[str, object]:
     """``f(z)`` [N] over ``|z| <= 1.5 l1`` with its linear part and the unpretensioned force.
     ``values``: k [N/m], l0 [m], ratio = l1 / l0 [-] (>= 1). Returns z [m], f, linear,
     no_pretension [N], and k1 = -f'(0), k3 [N/m, N/m^3] (``f = -k1 z - k3 z^3 + ...``).
+
+    Parameters
+    ----------
+    values : mapping of str to object
+        ``"k"`` [N/m], ``"l0"`` [m] and ``"ratio"`` = l1 / l0 [-].
+
+    Returns
+    -------
+    dict of str to object
+        ``"z"`` [m] (201 points), ``"f"``, ``"linear"``, ``"no_pretension"`` [N] at ``z``,
+        ``"k1"`` [N/m], ``"k3"`` [N/m^3] and ``"l1"`` [m].
 
     Examples
     --------
@@ -92,13 +126,52 @@ def compute_spring_force(values: Mapping[str, object]) -> dict[str, object]:
 
 
 def spring_readout(data: Mapping[str, object]) -> str:
-    """HTML: l1, the linear and cubic stiffness of the suspension at z = 0."""
+    """HTML: l1, the linear and cubic stiffness of the suspension at z = 0.
+
+    Parameters
+    ----------
+    data : mapping of str to object
+        The output of :func:`compute_spring_force`.
+
+    Returns
+    -------
+    str
+        ``l1`` [mm], ``k1`` [N/m] and ``k3`` [N/m^3], as HTML.
+    """
     return (f"l1 = {data['l1'] * _MM:.1f} mm; linear stiffness k1 = -f'(0) = "
             f"<b>{data['k1']:.4g} N/m</b>; cubic k3 = <b>{data['k3']:.4g} N/m^3</b>")
 
 
 class LineFigure:
     """One axes with named lines, updated in place; ``png()`` gives the drawing.
+
+    Parameters
+    ----------
+    names : iterable of str
+        Names of the lines (also their legend labels).
+    xlabel, ylabel : str
+        Axis labels, units in brackets (e.g. ``"f [Hz]"``).
+    logy : bool, optional
+        A logarithmic y axis (default False).
+    styles : mapping of str to dict or None, optional
+        Line name -> keyword arguments of :meth:`matplotlib.axes.Axes.plot`; None (default):
+        matplotlib's defaults.
+    width, height : float, optional
+        Size of the figure, default 6 x 3.6 [in].
+    dpi : float, optional
+        Resolution, default 72 [dots per inch].
+
+    Attributes
+    ----------
+    figure : matplotlib.figure.Figure
+        The figure, with its own Agg canvas.
+    canvas : matplotlib.backends.backend_agg.FigureCanvasAgg
+        The canvas it is drawn on.
+    ax : matplotlib.axes.Axes
+        The one axes.
+    lines : dict of str to matplotlib.lines.Line2D
+        The lines by name.
+
     Examples
     --------
     >>> fig = LineFigure(["a"], xlabel="x", ylabel="y")
@@ -122,13 +195,27 @@ class LineFigure:
         self.ax.legend(fontsize=8, frameon=False)
 
     def set(self, name: str, x, y) -> None:
-        """Replace the data of line ``name`` and rescale the axes."""
+        """Replace the data of line ``name`` and rescale the axes.
+
+        Parameters
+        ----------
+        name : str
+            One of the ``names`` given to the constructor.
+        x, y : array_like
+            The new data, in the units of the axis labels.
+        """
         self.lines[name].set_data(x, y)
         self.ax.relim()
         self.ax.autoscale_view()
 
     def png(self) -> bytes:
-        """The figure as PNG bytes."""
+        """The figure as PNG bytes.
+
+        Returns
+        -------
+        bytes
+            The PNG image of the figure.
+        """
         buf = BytesIO()
         self.canvas.print_png(buf, pil_kwargs={"compress_level": _PNG_LEVEL})
         return buf.getvalue()

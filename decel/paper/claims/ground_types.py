@@ -42,6 +42,15 @@ def _cell(table: str, i: int, j: int):
 
 def claims() -> list[Claim]:
     """The 24 claims: Table "tab:title2" (calibration targets), then "tab:title1" (predictions).
+
+    Returns
+    -------
+    list of Claim
+        Twelve peak-payload claims [g] (``rtol = PEAK_RTOL``), then twelve synchronism
+        claims [m^2/s] (``rtol = SYNC_RTOL``); within each table row by row (V0 = 2, 10,
+        15 m/s), the grounds in the order of ``GROUNDS``. Nothing is computed until a claim
+        is evaluated.
+
     Examples
     --------
     >>> cs = claims()

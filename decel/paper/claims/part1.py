@@ -54,7 +54,14 @@ def _contact():
 
 @cache
 def shell_table() -> np.ndarray:
-    """Table "tab:eee" recomputed from the printed inputs, shear theory [Hz] (branch x n)."""
+    """Table "tab:eee" recomputed from the printed inputs, shear theory [Hz] (branch x n).
+
+    Returns
+    -------
+    numpy.ndarray
+        Frequencies [Hz], shape (3, 5): rows the flexural, membrane and thickness-shear
+        branches, columns the modes ``TABLE_EEE_MODES`` = 1..5 (cached).
+    """
     return mode_table(TABLE_EEE_MODES, E=S["E"], rho=S["rho"], nu=S["nu"], R=S["R"], h=S["h"],
                       theory="shear")
 
@@ -66,6 +73,13 @@ def shell_table_changed() -> tuple[np.ndarray, float]:
     ``D = 0.24`` m, and the prefactor ``c_p / (2 pi R)`` is replaced by ONE constant fitted by
     least squares (relative) to all non-zero printed cells: an openly fitted scale that no
     printed input explains.
+
+    Returns
+    -------
+    table : numpy.ndarray
+        Frequencies [Hz] under the change, shape (3, 5) as :func:`shell_table`.
+    scale : float
+        The fitted prefactor [Hz] that multiplies the dimensionless frequencies [-].
     """
     omega = dimensionless_table(TABLE_EEE_MODES, nu=S["nu"], thickness=S["h"] ** 2 / (
         12.0 * _DIAMETER**2), theory="shear")
@@ -184,5 +198,14 @@ def _impact_claims() -> list[Claim]:
 
 
 def claims() -> list[Claim]:
-    """The claims of part I (and the first of part II), in the order of the paper."""
+    """The claims of part I (and the first of part II), in the order of the paper.
+
+    Returns
+    -------
+    list of Claim
+        The cells of Table "tab:eee" [Hz], the container and contact claims (each in its
+        own ``unit``: periods [ms], deflections [mm], a force [N], energies [J], ...) and the
+        peak container acceleration of the 2 m drop on concrete [g] in both variants.
+        Nothing is computed until a claim is evaluated.
+    """
     return _table_claims() + _container_claims() + _impact_claims()

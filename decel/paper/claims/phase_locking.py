@@ -70,6 +70,16 @@ def _protection(name: str, variant: str):
 
 def claims() -> list[Claim]:
     """Three claims per panel and variant (24), in the order ridge, opposition, protection.
+
+    Returns
+    -------
+    list of Claim
+        For each variant (consistent, then paper) and each panel of ``CONTOUR_PANELS``: the
+        largest ridge offset [ms] (printed 0, absolute tolerance ``RIDGE_TOL_MS``), the
+        largest acceleration correlation [-] (at most 0) and the largest peak ratio
+        payload / container [-] (at most 1). Nothing is computed until a claim is
+        evaluated.
+
     Examples
     --------
     >>> cs = claims()

@@ -63,6 +63,34 @@ class Calibration:
     fitted ground -> root mean square of its fit residuals [-]; grid, grid_rms : the best
     coarse-grid point and its rms; nfev : evaluations of each refinement; runtime : wall time
     of the calibration [s].
+
+    Attributes
+    ----------
+    base : DropParams
+        The base drop of the fit (its ground is concrete).
+    variant : str
+        The model variant of the fit, ``"consistent"`` or ``"paper"``.
+    grounds : Mapping of str to Ground
+        Ground name -> calibrated :class:`~decel.analysis.ground.Ground` (stiffness scale
+        [-], damping [N s/m] or drag [kg/m]); concrete is the identity.
+    peaks_g : numpy.ndarray
+        First-impact peak payload accelerations [g], shape ``(len(TABLE_V0), len(GROUNDS))``,
+        rebuilt from the fit residuals (a drop that bottoms out stands at its ``PENALTY``
+        residual).
+    log_residuals : numpy.ndarray
+        ``log(peaks_g / TABLE_PEAK_G)`` [-], same shape.
+    fit_residuals : numpy.ndarray
+        The fitted residuals relative to concrete [-], same shape; zero for concrete.
+    rms : Mapping of str to float
+        Fitted ground -> root mean square of its fit residuals [-].
+    grid : Mapping of str to Ground
+        Fitted ground -> the best point of the coarse grid.
+    grid_rms : Mapping of str to float
+        Fitted ground -> root mean square of the residuals at that grid point [-].
+    nfev : Mapping of str to int
+        Fitted ground -> function evaluations of its refinement [-].
+    runtime : float
+        Wall time of the calibration [s].
     """
     base: DropParams
     variant: str
@@ -77,7 +105,19 @@ class Calibration:
     runtime: float
 
     def constants(self, digits: int = 6) -> dict[str, dict[str, float]]:
-        """The fitted parameters rounded to ``digits`` significant digits (for CALIBRATED)."""
+        """The fitted parameters rounded to ``digits`` significant digits (for CALIBRATED).
+
+        Parameters
+        ----------
+        digits : int, optional
+            Significant digits [-]; default 6.
+
+        Returns
+        -------
+        dict of str to dict of str to float
+            Ground name -> ``{"stiffness_scale": [-], "damping": [N s/m], "drag": [kg/m]}``,
+            the layout of :data:`decel.analysis.ground.CALIBRATED`.
+        """
         return {n: {f.name: float(f"{getattr(g, f.name):.{digits}g}") for f in fields(g)
                     if f.name != "name"} for n, g in self.grounds.items()}
 
@@ -123,6 +163,26 @@ def calibrate(base: DropParams | None = None, *, variant: str = "consistent",
     (bounded: s in ``_S_BOUNDS``, damping / drag in [0, ``_W_MAX``]) from the best grid
     point. A drop that bottoms out counts as a log residual of ``PENALTY``. ``workers``
     processes share the grid and the refinements.
+
+    Parameters
+    ----------
+    base : DropParams or None, optional
+        The base drop on concrete; None (default) for :func:`default_base`.
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+    workers : int, optional
+        Worker processes [-], > 0 (truncated to an integer); default 2.
+
+    Returns
+    -------
+    Calibration
+        The fitted grounds, their peaks [g], residuals [-], the grid start, the evaluation
+        counts and the wall time [s] (cached per process and arguments).
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``variant`` or ``workers`` not > 0.
     """
     v.choice("variant", variant, VARIANTS)
     workers = int(v.positive("workers", workers, "-"))

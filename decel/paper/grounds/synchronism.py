@@ -27,6 +27,32 @@ def drop_on(name: str, *, V0: float, base: DropParams | None = None,
     """:func:`decel.simulate` of ``base`` on the calibrated ground ``name`` at ``V0`` [m/s].
     ``T_END`` and ``RTOL`` as the tables; ``max_step`` [s] bounds the step (dense samples).
 
+    Parameters
+    ----------
+    name : str
+        A ground of :data:`~decel.analysis.ground.GROUNDS` (its calibrated model,
+        :func:`~decel.analysis.ground.ground`).
+    V0 : float
+        Impact speed [m/s], > 0.
+    base : DropParams or None, optional
+        The base drop; None (default) for :func:`default_base`.
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+    max_step : float, optional
+        Largest solver step [s]; default ``inf`` (no bound).
+
+    Returns
+    -------
+    DropResult
+        The drop from t = 0 to ``T_END`` = 3 s, relative tolerance ``RTOL``.
+
+    Raises
+    ------
+    ValueError
+        If ``V0`` is not > 0, or for an unknown or uncalibrated ground.
+    SolverError
+        If the drop fails (e.g. the deflection reaches ``L0``).
+
     Examples
     --------
     >>> r = drop_on("concrete", V0=10.0)
@@ -47,6 +73,25 @@ def overlap_coefficient(result, *, T: float | None = None) -> float:
     trapezoid sums over the result's samples (simulate with a small ``max_step`` for accuracy),
     so by the Cauchy-Schwarz inequality the value lies in [-1, 1]: -1 when the two velocities
     are exactly opposed, 0 when they do not overlap. Raises ValueError without a full oscillation.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop (:func:`drop_on`); its ``t`` [s], ``Zdot`` and ``zdot`` [m/s] are
+        read, and ``synchronism_time`` [s] when ``T`` is None.
+    T : float or None, optional
+        End of the integrals [s], > 0; None (default) for ``result.synchronism_time``.
+
+    Returns
+    -------
+    float
+        The coefficient [-], in [-1, 1].
+
+    Raises
+    ------
+    ValueError
+        If ``T`` is not > 0, if ``T`` is None and the payload did not complete an
+        oscillation, or if a velocity vanishes on ``[0, T]``.
 
     Examples
     --------
@@ -71,6 +116,12 @@ def overlap_table() -> np.ndarray:
     """:func:`overlap_coefficient` [-] of the calibrated grounds, rows V0, columns GROUNDS.
     ``T`` of each cell is the one of Table "tab:title1" (:func:`impact`); the integrals come
     from a drop sampled at steps of at most ``_FINE_STEP``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Read-only coefficients [-], shape ``(len(TABLE_V0), len(GROUNDS))`` = (3, 4), each
+        in [-1, 1] (cached).
     """
     out = np.empty((len(TABLE_V0), len(GROUNDS)))
     for j, name in enumerate(GROUNDS):
@@ -92,6 +143,27 @@ def best_unit_scale(computed, printed) -> tuple[float, np.ndarray]:
 
     A test independent of the unknown unit of Table "tab:title1": if no single ``u`` makes
     the cells agree, no choice of unit does.
+
+    Parameters
+    ----------
+    computed : array_like
+        The computed cells (any unit, e.g. [m^2/s]), finite, not all zero.
+    printed : array_like
+        The printed cells, finite and non-zero, as many as ``computed`` (flattened alike).
+
+    Returns
+    -------
+    u : float
+        The factor [unit of ``printed`` per unit of ``computed``] minimising the sum of
+        squared relative misfits.
+    misfit : numpy.ndarray
+        ``(u computed - printed) / |printed|`` [-], flattened, one entry per cell.
+
+    Raises
+    ------
+    ValueError
+        For arrays of different sizes or with non-finite entries, an all-zero ``computed``
+        or a zero in ``printed``.
 
     Examples
     --------

@@ -41,7 +41,14 @@ for _table in (TABLE_PEAK_G, TABLE_SYNCHRONISM):
 
 
 def default_base() -> DropParams:
-    """The base drop of the calibration: preset concrete-2m, payload from unloaded springs."""
+    """The base drop of the calibration: preset concrete-2m, payload from unloaded springs.
+
+    Returns
+    -------
+    DropParams
+        ``decel.presets["concrete-2m"]`` with ``payload_start="unloaded"`` (``z(0) = 0``);
+        its ``V0`` [m/s] is replaced by each table's speed where it is used.
+    """
     return PRESETS["concrete-2m"].replace(payload_start="unloaded")
 
 
@@ -56,6 +63,28 @@ def impact(params: DropParams, *, variant: str = "consistent") -> tuple[float, f
     :func:`_stuck_synchronism`).
     NaN where the drop failed (the deflection reached ``L0``: no peak) or, for the
     synchronism, where the payload did not complete an oscillation.
+
+    Parameters
+    ----------
+    params : DropParams
+        The drop (its ground and ``V0`` [m/s] already set, e.g. by
+        :func:`~decel.analysis.ground.on_ground`).
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    peak : float
+        Peak payload acceleration ``max |Z'' + z''|`` over the first impact [m/s^2]; NaN
+        where the drop failed.
+    synchronism : float
+        ``int_0^T Z' z' dt`` over the first payload oscillation [m^2/s]; NaN where the
+        drop failed or the payload did not complete an oscillation.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``variant``.
 
     Examples
     --------
@@ -102,6 +131,21 @@ def peaks(base: DropParams, ground: Ground, *, variant: str = "consistent") -> n
     """First-impact peak payload ``max |Z'' + z''|`` [g] of ``base`` on ``ground`` at the V0
     of the tables (:func:`impact`; NaN where the drop failed).
 
+    Parameters
+    ----------
+    base : DropParams
+        The base drop (on concrete).
+    ground : Ground
+        The ground to put it on (:func:`~decel.analysis.ground.on_ground`).
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Peaks [g] (``G`` = 9.81 m/s^2), shape ``(len(TABLE_V0),)`` = (3,), one per V0 of
+        ``TABLE_V0``.
+
     Examples
     --------
     >>> p = peaks(default_base(), Ground(name="concrete"))
@@ -118,6 +162,23 @@ def table_drops(grounds: tuple[Ground, ...] | None = None, *, base: DropParams |
     ``grounds`` defaults to the calibrated ones (:func:`ground`), ``base`` to
     :func:`default_base`. Each drop is a :func:`decel.simulate` (not one :func:`decel.sweep`:
     the first-impact window ends at a different time in every drop).
+
+    Parameters
+    ----------
+    grounds : tuple of Ground or None, optional
+        The grounds of the columns; None (default) for the calibrated ones
+        (:func:`~decel.analysis.ground.ground` of each of ``GROUNDS``).
+    base : DropParams or None, optional
+        The base drop; None (default) for :func:`default_base`.
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Read-only array of shape ``(len(TABLE_V0), len(grounds), 2)``: ``[..., 0]`` the
+        first-impact peak payload acceleration [g], ``[..., 1]`` the synchronism [m^2/s]
+        (NaN where undefined, see :func:`impact`).
     """
     base = default_base() if base is None else base
     if grounds is None:
@@ -130,11 +191,44 @@ def table_drops(grounds: tuple[Ground, ...] | None = None, *, base: DropParams |
 def peak_table(grounds: tuple[Ground, ...] | None = None, *, base: DropParams | None = None,
                variant: str = "consistent") -> np.ndarray:
     """Table "tab:title2" computed: first-impact peak payload acceleration [g], rows V0,
-    columns grounds (:func:`table_drops`)."""
+    columns grounds (:func:`table_drops`).
+
+    Parameters
+    ----------
+    grounds : tuple of Ground or None, optional
+        The grounds of the columns; None (default) for the calibrated ones
+        (:func:`~decel.analysis.ground.ground` of each of ``GROUNDS``).
+    base : DropParams or None, optional
+        The base drop; None (default) for :func:`default_base`.
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Peaks [g], shape ``(len(TABLE_V0), len(grounds))`` (NaN where the drop failed).
+    """
     return table_drops(grounds, base=base, variant=variant)[:, :, 0]
 
 
 def synchronism_table(grounds: tuple[Ground, ...] | None = None, *,
                       base: DropParams | None = None, variant: str = "consistent") -> np.ndarray:
-    """Table "tab:title1" computed: ``int_0^T Z' z' dt`` [m^2/s] (NaN: no full oscillation)."""
+    """Table "tab:title1" computed: ``int_0^T Z' z' dt`` [m^2/s] (NaN: no full oscillation).
+
+    Parameters
+    ----------
+    grounds : tuple of Ground or None, optional
+        The grounds of the columns; None (default) for the calibrated ones
+        (:func:`~decel.analysis.ground.ground` of each of ``GROUNDS``).
+    base : DropParams or None, optional
+        The base drop; None (default) for :func:`default_base`.
+    variant : str, optional
+        The model variant, ``"consistent"`` (default) or ``"paper"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Synchronism [m^2/s], shape ``(len(TABLE_V0), len(grounds))``, rows V0, columns
+        grounds (:func:`table_drops`).
+    """
     return table_drops(grounds, base=base, variant=variant)[:, :, 1]

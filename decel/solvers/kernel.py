@@ -1,0 +1,803 @@
+"""The event-driven drop, compiled: one algorithm for one drop and for many (numba).
+
+This is the algorithm of the readable reference :func:`decel.solvers.drop.simulate_reference`
+(segments between events, the Dormand-Prince 5(4) stepper of :mod:`decel.solvers.stepper`,
+the guards and switches of :mod:`decel.model.events`, stick/slip, the peak refinement of
+:mod:`decel.solvers.peaks`, the synchronism of :mod:`decel.model.synchrony`), written once
+on plain floats and arrays so that numba compiles it. The reference and this kernel take the
+same steps; ``tests/test_kernel.py`` holds them equal on every preset (events, peaks,
+budget) to 1e-9.
+
+Contract (shared with the reference through :mod:`decel.solvers.settings`):
+
+- parameters: one float array in the order of :data:`decel.solvers.settings.PARAM_FIELDS`
+  (derived from :class:`~decel.model.params.DropParams`);
+- events: codes of :class:`decel.solvers.settings.EventKind` (the rows of
+  :data:`decel.model.events.EVENT_TABLE`);
+- failures: codes of :class:`decel.solvers.settings.Status`, each with its message;
+- constants: :data:`decel.solvers.settings.SETTINGS`.
+
+Everything is compiled on first use and cached on disk (``cache=True``), so a fresh process
+loads it in well under a second; ``python -m decel.bench`` reports cold and warm times.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from decel.solvers.settings import (
+    I_A,
+    I_B,
+    I_L0,
+    I_M,
+    I_K,
+    I_Ba,
+    I_Delta,
+    I_a,
+    I_alpha,
+    I_b,
+    I_c,
+    I_delta,
+    I_e_c,
+    I_g,
+    I_gap,
+    I_k,
+    I_l0,
+    I_l1,
+    I_m,
+    I_payload,
+    SETTINGS,
+    EventKind,
+    Status,
+)
+from decel.solvers.stepper import (
+    DP_A,
+    DP_B,
+    DP_C,
+    DP_E,
+    DP_P,
+    LAST_STEP_SLACK,
+    MAX_FACTOR,
+    MIN_FACTOR,
+    ORDER_EXP,
+    SAFETY,
+)
+
+__all__ = ["run_drop", "run_many", "sample_forces", "refine_peaks", "sample_budget",
+           "N_OUT_SCALARS"]
+
+_N = 12  # state length [-] (decel.model.equations.N_STATE)
+_NG = 8  # guard kinds [-]
+_TOUCH, _LIFT, _BOTTOM, _PHASE = int(EventKind.touch), int(EventKind.lift), \
+    int(EventKind.bottom), int(EventKind.phase)
+_ZTURN, _ZREL, _zTURN, _zREL = int(EventKind.Z_turn), int(EventKind.Z_release), \
+    int(EventKind.z_turn), int(EventKind.z_release)
+_OK, _BOTTOMED, _ZENO, _SEGMENTS, _STEPS, _UNDERFLOW, _NONFINITE, _FULL = (
+    int(Status.success), int(Status.bottomed_out), int(Status.zeno), int(Status.too_many_segments),
+    int(Status.too_many_steps), int(Status.step_underflow), int(Status.non_finite),
+    int(Status.buffer_full))
+_MAX_SEGMENTS = SETTINGS.max_segments
+_MAX_ZERO = SETTINGS.max_zero_segments
+_MAX_STEPS = SETTINGS.max_steps
+_SUB = SETTINGS.refine_substeps
+_BAND = SETTINGS.peak_band
+_NPEAK = SETTINGS.peak_steps
+_ZRES = SETTINGS.z_resolution
+_ROOT_ITERS = SETTINGS.root_iterations
+_ROOT_XTOL = SETTINGS.root_xtol
+_TOUCH_TIME = SETTINGS.touch_time
+_ROOT_RTOL = 4.0 * np.finfo(float).eps
+_A = np.zeros((7, 6))
+for _i, _row in enumerate(DP_A):
+    for _j, _x in enumerate(_row):
+        _A[_i, _j] = _x
+_B = np.array(DP_B)
+_C = np.array(DP_C)
+_E = np.array(DP_E)
+_P = np.array(DP_P)
+#: number of scalars returned per drop by :func:`run_many` [-]
+N_OUT_SCALARS = 12
+
+
+# ----------------------------------------------------------------------------- the model
+@njit(cache=True)
+def _sgn(x):
+    return 1 if x > 0.0 else -1
+
+
+@njit(cache=True)
+def forces(y, par, contact, phase, sZ, sz, paper):
+    """``(Zdd, zdd, phi_Z, phi_z, elastic, spring)`` of :func:`decel.model.equations.forces`."""
+    Z, Zd, z, zd = y[0], y[1], y[2], y[3]
+    M, g = par[I_M], par[I_g]
+    F_Z = -M * g - par[I_Ba] * sZ * Zd * Zd
+    elastic = 0.0
+    phi_Z = 0.0
+    if contact:
+        e = par[I_L0] - Z
+        if e < 0.0:
+            e = 0.0
+        r = math.sqrt(e)
+        if phase == 1:
+            elastic = par[I_a] * r + par[I_K] * e + par[I_b] * e * e
+        else:
+            elastic = 4.0 * par[I_a] * r + par[I_K] * e + par[I_c]
+        F_Z += elastic - par[I_A] * Zd - par[I_B] * sZ * Zd * Zd
+        phi_Z = -par[I_Delta] * sZ
+    if par[I_payload] == 0.0:
+        if sZ == 0:
+            return 0.0, 0.0, -F_Z, 0.0, elastic, 0.0
+        return (F_Z + phi_Z) / M, 0.0, phi_Z, 0.0, elastic, 0.0
+    m = par[I_m]
+    s = math.sqrt(z * z + par[I_l1] * par[I_l1])
+    f = -4.0 * par[I_k] * z * (s - par[I_l0]) / s
+    P0 = f - par[I_alpha] * zd
+    if not paper:
+        if sz != 0:
+            phi_z = -par[I_delta] * sz
+            if sZ != 0:
+                Zdd = (F_Z + phi_Z - P0 - phi_z) / M
+            else:
+                Zdd = 0.0
+                phi_Z = -(F_Z - P0 - phi_z)
+            zdd = (-m * g + P0 + phi_z) / m - Zdd
+        else:
+            zdd = 0.0
+            if sZ != 0:
+                Zdd = (F_Z + phi_Z - m * g) / (M + m)
+            else:
+                Zdd = 0.0
+                phi_Z = -(F_Z - m * g)
+            phi_z = m * Zdd + m * g - P0
+        return Zdd, zdd, phi_Z, phi_z, elastic, f
+    if sZ != 0:
+        Zdd = (F_Z + phi_Z - f) / M
+    else:
+        Zdd = 0.0
+        phi_Z = -(F_Z - f)
+    if sz != 0:
+        phi_z = -par[I_delta] * sz
+        zdd = (-m * g + P0 + phi_z) / (M + m)
+    else:
+        zdd = 0.0
+        phi_z = m * g - P0
+    return Zdd, zdd, phi_Z, phi_z, elastic, f
+
+
+@njit(cache=True)
+def _rhs(y, par, contact, phase, sZ, sz, paper, out):
+    """:func:`decel.model.equations.rhs` into ``out``."""
+    Zd, zd = y[1], y[3]
+    Zdd, zdd, phi_Z, phi_z, elastic, spring = forces(y, par, contact, phase, sZ, sz, paper)
+    aZ = abs(Zd)
+    payload = par[I_payload] != 0.0
+    out[0] = Zd
+    out[1] = Zdd
+    out[2] = zd
+    out[3] = zdd
+    out[4] = par[I_A] * Zd * Zd if contact else 0.0
+    out[5] = par[I_B] * aZ * Zd * Zd if contact else 0.0
+    out[6] = -phi_Z * Zd
+    out[7] = par[I_Ba] * aZ * Zd * Zd
+    out[8] = par[I_alpha] * zd * zd if payload else 0.0
+    out[9] = -phi_z * zd if payload else 0.0
+    out[10] = -spring * Zd if paper else 0.0
+    out[11] = Zd * zd
+
+
+# ----------------------------------------------------------------------------- the stepper
+@njit(cache=True)
+def _step(t, y, f0, h, par, contact, phase, sZ, sz, paper, K, ynew, err, tmp):
+    """One Dormand-Prince step (:func:`decel.solvers.stepper.dp_step`): K[0] = f0 on entry;
+    fills K[1..6], ``ynew`` and ``err``."""
+    K[0, :] = f0
+    for s in range(1, 6):
+        for j in range(_N):
+            acc = 0.0
+            for q in range(s):
+                acc += _A[s, q] * K[q, j]
+            tmp[j] = y[j] + h * acc
+        _rhs(tmp, par, contact, phase, sZ, sz, paper, K[s])
+    for j in range(_N):
+        ynew[j] = y[j] + h * (_B[0] * K[0, j] + _B[2] * K[2, j] + _B[3] * K[3, j]
+                              + _B[4] * K[4, j] + _B[5] * K[5, j])
+    _rhs(ynew, par, contact, phase, sZ, sz, paper, K[6])
+    for j in range(_N):
+        err[j] = h * (_E[0] * K[0, j] + _E[2] * K[2, j] + _E[3] * K[3, j] + _E[4] * K[4, j]
+                      + _E[5] * K[5, j] + _E[6] * K[6, j])
+
+
+@njit(cache=True)
+def _dense(y, K, h, s, out):
+    """Dense-output state at fraction ``s`` of a step (:func:`decel.solvers.stepper.dp_dense`)."""
+    w = np.empty(7)
+    for q in range(7):
+        w[q] = s * (_P[q, 0] + s * (_P[q, 1] + s * (_P[q, 2] + s * _P[q, 3])))
+    for j in range(_N):
+        out[j] = y[j] + h * (w[0] * K[0, j] + w[2] * K[2, j] + w[3] * K[3, j]
+                             + w[4] * K[4, j] + w[5] * K[5, j] + w[6] * K[6, j])
+
+
+# ----------------------------------------------------------------------------- guards
+@njit(cache=True)
+def _guard(kind, y, par, contact, phase, sZ, sz, paper):
+    """Value of guard ``kind`` (:data:`decel.model.events.EVENT_TABLE`) at state ``y``."""
+    if kind == _TOUCH:
+        return y[0] - par[I_L0]
+    if kind == _LIFT:
+        return par[I_L0] - y[0]
+    if kind == _BOTTOM:
+        return y[0]
+    if kind == _PHASE:
+        s = 1.0 if phase == 1 else -1.0
+        return s * (par[I_e_c] - (par[I_L0] - y[0]))
+    if kind == _ZTURN:
+        return sZ * y[1]
+    if kind == _zTURN:
+        return sz * y[3]
+    fr = forces(y, par, contact, phase, sZ, sz, paper)
+    if kind == _ZREL:
+        return par[I_Delta] - abs(fr[2])
+    return par[I_delta] - abs(fr[3])
+
+
+@njit(cache=True)
+def _guard_list(par, contact, phase, sZ, sz, kinds):
+    """The guards of a mode, in the order of :meth:`decel.model.events.Switcher.guards`;
+    returns their number (kinds written into ``kinds``)."""
+    n = 0
+    if contact:
+        kinds[n] = _LIFT
+        kinds[n + 1] = _BOTTOM
+        n += 2
+        if not math.isinf(par[I_e_c]):
+            kinds[n] = _PHASE
+            n += 1
+    else:
+        kinds[n] = _TOUCH
+        n += 1
+    if sZ == 0:
+        kinds[n] = _ZREL
+        n += 1
+    elif (contact and (par[I_Delta] > 0.0 or par[I_B] > 0.0)) or par[I_Ba] > 0.0:
+        kinds[n] = _ZTURN
+        n += 1
+    if par[I_payload] != 0.0 and par[I_delta] > 0.0:
+        kinds[n] = _zREL if sz == 0 else _zTURN
+        n += 1
+    return n
+
+
+@njit(cache=True)
+def _g_dense(kind, s, y, K, h, par, contact, phase, sZ, sz, paper, tmp):
+    _dense(y, K, h, s, tmp)
+    return _guard(kind, tmp, par, contact, phase, sZ, sz, paper)
+
+
+@njit(cache=True)
+def _root(kind, g1, y, K, h, par, contact, phase, sZ, sz, paper, tmp):
+    """Fraction of the step where the guard vanishes: :func:`decel.solvers.stepper._root`
+    with scipy's ``brentq`` (xtol 1e-15, rtol 4 eps), step for step."""
+    if g1 == 0.0:
+        return 1.0
+    lo = _g_dense(kind, 0.0, y, K, h, par, contact, phase, sZ, sz, paper, tmp)
+    if lo <= 0.0:
+        return 0.0
+    hi = _g_dense(kind, 1.0, y, K, h, par, contact, phase, sZ, sz, paper, tmp)
+    if hi > 0.0:
+        return 1.0
+    xpre, xcur = 0.0, 1.0
+    fpre, fcur = lo, hi
+    xblk = fblk = spre = scur = 0.0
+    for _ in range(_ROOT_ITERS):
+        if fpre != 0.0 and fcur != 0.0 and (fpre < 0.0) != (fcur < 0.0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = (_ROOT_XTOL + _ROOT_RTOL * abs(xcur)) / 2.0
+        sbis = (xblk - xcur) / 2.0
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre = scur
+                scur = stry
+            else:
+                spre = sbis
+                scur = sbis
+        else:
+            spre = sbis
+            scur = sbis
+        xpre, fpre = xcur, fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0.0 else -delta
+        fcur = _g_dense(kind, xcur, y, K, h, par, contact, phase, sZ, sz, paper, tmp)
+    return xcur
+
+
+# ----------------------------------------------------------------------------- switches
+@njit(cache=True)
+def _container_turn(y, par, contact, phase, sZ, sz, paper):
+    if contact and par[I_Delta] > 0.0:
+        held = forces(y, par, contact, phase, 0, sz, paper)[2]
+        return 0 if abs(held) <= par[I_Delta] else -_sgn(held)
+    acc = forces(y, par, contact, phase, 1, sz, paper)[0]
+    return _sgn(acc) if acc != 0.0 else -sZ
+
+
+@njit(cache=True)
+def _payload_turn(y, par, contact, phase, sZ, sz, paper):
+    if par[I_payload] == 0.0:
+        return 1
+    if par[I_delta] > 0.0:
+        held = forces(y, par, contact, phase, sZ, 0, paper)[3]
+        return 0 if abs(held) <= par[I_delta] else -_sgn(held)
+    acc = forces(y, par, contact, phase, sZ, 1, paper)[1]
+    return _sgn(acc) if acc != 0.0 else -sz
+
+
+# ----------------------------------------------------------------------------- one segment
+@njit(cache=True)
+def _error_norm(err, atol, rtol, y, ynew):
+    acc = 0.0
+    for j in range(_N):
+        sc = atol[j] + rtol * max(abs(y[j]), abs(ynew[j]))
+        acc += (err[j] / sc) ** 2
+    return math.sqrt(acc / _N)
+
+
+@njit(cache=True)
+def _to_event(t, y, f, t_hit, rtol, atol, max_step, par, contact, phase, sZ, sz, paper, work):
+    """Error-controlled steps from ``(t, y)`` to ``t_hit`` without guards (the sub-segment of
+    :func:`decel.solvers.stepper.integrate_segment`); returns (status, nfev) and leaves the
+    state at ``t_hit`` in ``y``."""
+    K, ynew, err, tmp = work[0], work[1][0], work[1][1], work[1][2]
+    h = t_hit - t
+    nfev = 1
+    rejected = False
+    steps = 0
+    while t < t_hit:
+        if steps >= _MAX_STEPS:
+            return _STEPS, nfev
+        h = min(h, max_step)
+        remaining = t_hit - t
+        tiny = 16.0 * np.spacing(max(abs(t), 1.0))
+        if remaining <= tiny:
+            break
+        last = h >= remaining * (1.0 - LAST_STEP_SLACK)
+        if last:
+            h = remaining
+        if h <= tiny:
+            return _UNDERFLOW, nfev
+        _step(t, y, f, h, par, contact, phase, sZ, sz, paper, K, ynew, err, tmp)
+        nfev += 6
+        en = _error_norm(err, atol, rtol, y, ynew)
+        if not math.isfinite(en):
+            return _NONFINITE, nfev
+        if en > 1.0:
+            h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+            rejected = True
+            continue
+        t = t_hit if last else t + h
+        y[:] = ynew
+        f[:] = K[6]
+        steps += 1
+        grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
+        h *= min(grow, 1.0) if rejected else grow
+        rejected = False
+    return _OK, nfev
+
+
+# ----------------------------------------------------------------------------- one drop
+@njit(cache=True)
+def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of, seg_t,
+             seg_mode, ev_t, ev_kind, series, counts):
+    """Integrate one drop; the samples, segments, events and series go into the arrays given.
+
+    ``counts`` (int64[6]) receives: samples, segments, events, nfev, nsteps, failure index
+    of the time ``seg_t`` slot... see :func:`decel.solvers.drop.simulate` for the wrapper.
+    Returns ``(status, t_fail)``; status :class:`~decel.solvers.settings.Status`
+    (``buffer_full``: an output array was too short; call again with larger ones).
+    """
+    cap_s, cap_g, cap_e = ts.shape[0], seg_t.shape[0], ev_t.shape[0]
+    n_eval = t_eval.shape[0]
+    K = np.zeros((7, _N))
+    vec = np.zeros((4, _N))
+    ynew, err, tmp, dtmp = vec[0], vec[1], vec[2], vec[3]
+    subK = np.zeros((7, _N))
+    subv = np.zeros((3, _N))
+    f = np.zeros(_N)
+    y = y0.copy()
+    kinds = np.zeros(_NG, dtype=np.int64)
+    g_prev = np.zeros(_NG)
+    g_new = np.zeros(_NG)
+    armed = np.zeros(_NG, dtype=np.bool_)
+    payload = par[I_payload] != 0.0
+    contact = par[I_gap] == 0.0
+    phase, sZ, sz = 1, -1, 1
+    sz = _payload_turn(y, par, contact, phase, sZ, sz, paper)
+    h_touch = rtol * _TOUCH_TIME
+    t = 0.0
+    h = h_touch if contact else -1.0
+    n_s = n_g = n_e = 0
+    nfev = nsteps = zero_run = 0
+    ptr = 0
+    if n_eval > 0:
+        _rhs(y, par, contact, phase, sZ, sz, paper, f)
+        while ptr < n_eval and t_eval[ptr] <= 0.0:
+            series[0, ptr] = y[0]
+            series[1, ptr] = y[2]
+            series[2, ptr] = f[1]
+            series[3, ptr] = f[1] + f[3]
+            ptr += 1
+    while True:
+        if n_g >= _MAX_SEGMENTS:
+            return _SEGMENTS, t
+        if n_g >= cap_g:
+            return _FULL, t
+        ng = _guard_list(par, contact, phase, sZ, sz, kinds)
+        # ------------------------------------------------ integrate_segment
+        t0 = t
+        _rhs(y, par, contact, phase, sZ, sz, paper, f)
+        seg_nfev = 1
+        if h < 0.0:
+            d0 = d1 = 0.0
+            for j in range(_N):
+                sc = atol[j] + rtol * abs(y[j])
+                d0 += (y[j] / sc) ** 2
+                d1 += (f[j] / sc) ** 2
+            d0 = math.sqrt(d0 / _N)
+            d1 = math.sqrt(d1 / _N)
+            h = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
+            h = min(h, t_end - t)
+        h = min(h, max_step, t_end - t)
+        for i in range(ng):
+            g_prev[i] = _guard(kinds[i], y, par, contact, phase, sZ, sz, paper)
+            armed[i] = g_prev[i] > 0.0
+        if n_s >= cap_s:
+            return _FULL, t
+        ts[n_s] = t
+        ys[n_s] = y
+        seg_of[n_s] = n_g
+        n_s += 1
+        fired = -1
+        seg_steps = 0
+        rejected = False
+        while t < t_end:
+            if seg_steps >= _MAX_STEPS:
+                return _STEPS, t
+            h = min(h, max_step)
+            remaining = t_end - t
+            tiny = 16.0 * np.spacing(max(abs(t), 1.0))
+            if remaining <= tiny:
+                break
+            last = h >= remaining * (1.0 - LAST_STEP_SLACK)
+            if last:
+                h = remaining
+            if h <= tiny:
+                return _UNDERFLOW, t
+            _step(t, y, f, h, par, contact, phase, sZ, sz, paper, K, ynew, err, tmp)
+            seg_nfev += 6
+            en = _error_norm(err, atol, rtol, y, ynew)
+            if not math.isfinite(en):
+                return _NONFINITE, t
+            if en > 1.0:
+                h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+                rejected = True
+                continue
+            first = -1
+            t_hit = math.inf
+            for i in range(ng):
+                g_new[i] = _guard(kinds[i], ynew, par, contact, phase, sZ, sz, paper)
+            for i in range(ng):
+                if armed[i] and g_new[i] <= 0.0:
+                    s_hit = _root(kinds[i], g_new[i], y, K, h, par, contact, phase, sZ, sz,
+                                  paper, dtmp)
+                    if t + s_hit * h < t_hit:
+                        first = i
+                        t_hit = t + s_hit * h
+            t1 = t_hit if first >= 0 else (t_end if last else t + h)
+            while ptr < n_eval and t_eval[ptr] <= t1:
+                _dense(y, K, h, (t_eval[ptr] - t) / h, dtmp)
+                _rhs(dtmp, par, contact, phase, sZ, sz, paper, tmp)
+                series[0, ptr] = dtmp[0]
+                series[1, ptr] = dtmp[2]
+                series[2, ptr] = tmp[1]
+                series[3, ptr] = tmp[1] + tmp[3]
+                ptr += 1
+            if first >= 0:
+                dt = t_hit - t
+                if dt > 0.0:
+                    st, sub_nfev = _to_event(t, y, f, t_hit, rtol, atol, max_step, par, contact,
+                                             phase, sZ, sz, paper, (subK, subv))
+                    if st != _OK:
+                        return st, t
+                    seg_nfev += sub_nfev - 1
+                t = t_hit
+                fired = kinds[first]
+                seg_steps += 1
+                break
+            for i in range(ng):
+                if g_new[i] > 0.0:
+                    armed[i] = True
+                g_prev[i] = g_new[i]
+            t = t_end if last else t + h
+            y[:] = ynew
+            f[:] = K[6]
+            if n_s >= cap_s:
+                return _FULL, t
+            ts[n_s] = t
+            ys[n_s] = y
+            seg_of[n_s] = n_g
+            n_s += 1
+            seg_steps += 1
+            grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
+            h *= min(grow, 1.0) if rejected else grow
+            rejected = False
+        if fired >= 0:
+            if n_s >= cap_s:
+                return _FULL, t
+            ts[n_s] = t
+            ys[n_s] = y
+            seg_of[n_s] = n_g
+            n_s += 1
+        # ------------------------------------------------ end of the segment
+        nfev += seg_nfev
+        nsteps += seg_steps
+        seg_t[n_g, 0] = t0
+        seg_t[n_g, 1] = t
+        seg_mode[n_g, 0] = 1 if contact else 0
+        seg_mode[n_g, 1] = phase
+        seg_mode[n_g, 2] = sZ
+        seg_mode[n_g, 3] = sz
+        n_g += 1
+        zero_run = zero_run + 1 if t == t0 else 0
+        counts[0], counts[1], counts[2], counts[3], counts[4] = n_s, n_g, n_e, nfev, nsteps
+        if zero_run > _MAX_ZERO:
+            return _ZENO, t0
+        if fired < 0:
+            break
+        if n_e >= cap_e:
+            return _FULL, t
+        ev_t[n_e] = t
+        ev_kind[n_e] = fired
+        n_e += 1
+        counts[2] = n_e
+        # ------------------------------------------------ the switch
+        if fired == _TOUCH:
+            contact, phase, sZ = True, 1, _sgn(y[1])
+        elif fired == _LIFT:
+            contact, phase, sZ = False, 1, _sgn(y[1])
+        elif fired == _BOTTOM:
+            return _BOTTOMED, t
+        elif fired == _PHASE:
+            phase = 3 - phase
+        elif fired == _ZTURN:
+            y[1] = 0.0
+            sZ = _container_turn(y, par, contact, phase, sZ, sz, paper)
+        elif fired == _ZREL:
+            sZ = -_sgn(forces(y, par, contact, phase, sZ, sz, paper)[2])
+        elif fired == _zTURN:
+            y[3] = 0.0
+            sz = _payload_turn(y, par, contact, phase, sZ, sz, paper)
+        else:
+            sz = -_sgn(forces(y, par, contact, phase, sZ, sz, paper)[3])
+        if fired == _TOUCH:
+            h = min(h, h_touch)
+    counts[0], counts[1], counts[2], counts[3], counts[4] = n_s, n_g, n_e, nfev, nsteps
+    return _OK, t
+
+
+# ----------------------------------------------------------------------------- after the run
+@njit(cache=True)
+def sample_forces(par, paper, ys, seg_of, seg_mode, n):
+    """``Z''``, ``z''`` [m/s^2], the elastic contact force [N] and the shell phase (0 in
+    flight) at the first ``n`` samples, each in the mode of its segment."""
+    Zdd = np.empty(n)
+    zdd = np.empty(n)
+    fc = np.empty(n)
+    ph = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        md = seg_mode[seg_of[i]]
+        contact = md[0] == 1
+        fr = forces(ys[i], par, contact, md[1], md[2], md[3], paper)
+        Zdd[i], zdd[i], fc[i] = fr[0], fr[1], fr[4]
+        ph[i] = md[1] if contact else 0
+    return Zdd, zdd, fc, ph
+
+
+@njit(cache=True)
+def _refine_window(par, paper, t0, y0, t1, md, payload):
+    """:func:`decel.solvers.peaks.refine_window` (``-inf`` for an empty step)."""
+    if t1 <= t0:
+        return -math.inf
+    contact, phase, sZ, sz = md[0] == 1, md[1], md[2], md[3]
+    h = (t1 - t0) / _SUB
+    K = np.zeros((7, _N))
+    ynew = np.zeros(_N)
+    err = np.zeros(_N)
+    tmp = np.zeros(_N)
+    y = y0.copy()
+    f = np.zeros(_N)
+    _rhs(y, par, contact, phase, sZ, sz, paper, f)
+    a = np.empty(_SUB + 1)
+    a[0] = abs(f[1] + f[3]) if payload else abs(f[1])
+    for j in range(_SUB):
+        _step(t0 + j * h, y, f, h, par, contact, phase, sZ, sz, paper, K, ynew, err, tmp)
+        y[:] = ynew
+        f[:] = K[6]
+        a[j + 1] = abs(f[1] + f[3]) if payload else abs(f[1])
+    j = int(np.argmax(a))
+    peak = a[j]
+    if 0 < j < _SUB:
+        c2 = (a[j + 1] - 2.0 * peak + a[j - 1]) / (2.0 * h * h)
+        c1 = (a[j + 1] - a[j - 1]) / (2.0 * h)
+        if c2 < 0.0:
+            peak = max(peak - c1 * c1 / (4.0 * c2), peak)
+    return peak
+
+
+@njit(cache=True)
+def _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, a, payload):
+    """:func:`decel.solvers.peaks.refine_peak` on the first ``n`` samples of ``a``."""
+    amax = -math.inf
+    for i in range(n):
+        amax = max(amax, abs(a[i]))
+    score = np.full(max(n - 1, 0), -math.inf)
+    for k in range(n - 1):
+        if seg_of[k + 1] == seg_of[k] and ts[k + 1] > ts[k]:
+            e = max(abs(a[k + 1]), abs(a[k]))
+            if e >= (1.0 - _BAND) * amax:
+                score[k] = e
+    order = np.argsort(-score, kind="mergesort")
+    best = amax
+    for r in range(min(_NPEAK, order.shape[0])):
+        k = order[r]
+        if not math.isfinite(score[k]):
+            break
+        best = max(best, _refine_window(par, paper, ts[k], ys[k], ts[k + 1],
+                                        seg_mode[seg_of[k]], payload))
+    return best
+
+
+@njit(cache=True)
+def refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc):
+    """Refined peaks ``(max |Z''|, max |Z'' + z''|)`` [m/s^2] of one drop's samples."""
+    return (_refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, False),
+            _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, acc, True))
+
+
+@njit(cache=True)
+def _total_energy(y, par, paper):
+    """Kinetic + gravity + springs + shell energy [J] (:func:`decel.model.energy.budget`)."""
+    Z, Zd, z, zd = y[0], y[1], y[2], y[3]
+    M, g = par[I_M], par[I_g]
+    m = par[I_m] if par[I_payload] != 0.0 else 0.0
+    if not paper:
+        kin = 0.5 * M * Zd * Zd + 0.5 * m * (Zd + zd) ** 2
+        grav = M * g * Z + m * g * (Z + z)
+    else:
+        kin = 0.5 * M * Zd * Zd + 0.5 * (M + m) * zd * zd
+        grav = M * g * Z + m * g * z
+    springs = 0.0
+    if par[I_payload] != 0.0:
+        s = math.sqrt(z * z + par[I_l1] * par[I_l1])
+        springs = 2.0 * par[I_k] * ((s - par[I_l0]) ** 2 - (par[I_l1] - par[I_l0]) ** 2)
+    e = max(par[I_L0] - Z, 0.0)
+    a, K, b, c, e_c = par[I_a], par[I_K], par[I_b], par[I_c], par[I_e_c]
+    u1 = 2.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + b / 3.0 * e**3
+    shell = u1
+    if math.isfinite(e_c) and e > e_c:
+        u1c = 2.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + b / 3.0 * e_c**3
+        u2c = 8.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + c * e_c
+        shell = 8.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + c * e + u1c - u2c
+    return kin + grav + springs + shell
+
+
+@njit(cache=True)
+def sample_budget(par, paper, ys, n):
+    """``(e0, closure)`` [J]: the initial total energy and the largest ``|residual|`` of the
+    budget over the first ``n`` samples."""
+    e0 = _total_energy(ys[0], par, paper)
+    worst = 0.0
+    for i in range(n):
+        y = ys[i]
+        r = _total_energy(y, par, paper) + y[4] + y[5] + y[6] + y[7] + y[8] + y[9] - y[10] - e0
+        worst = max(worst, abs(r))
+    return e0, worst
+
+
+@njit(cache=True)
+def _synchronism(ts, ys, n):
+    """``(T, value)`` of :class:`decel.model.synchrony.SyncTracker` (NaN if incomplete)."""
+    prev = 0.0
+    t_a = zd_a = S_a = 0.0
+    z_ref = ys[0, 2]
+    turns = 0
+    for i in range(n):
+        t, zd, S, z = ts[i], ys[i, 3], ys[i, 11], ys[i, 2]
+        if prev != 0.0 and (zd == 0.0 or (zd > 0.0) != (prev > 0.0)) and abs(
+                z - z_ref) >= _ZRES:
+            turns += 1
+            z_ref = z
+            if turns == 2:
+                frac = 1.0 if zd == 0.0 else zd_a / (zd_a - zd)
+                return t_a + (t - t_a) * frac, S_a + (S - S_a) * frac
+        prev = zd
+        t_a, zd_a, S_a = t, zd, S
+    return math.nan, math.nan
+
+
+@njit(cache=True)
+def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, out, yend):
+    """One drop of :func:`run_many` with sample buffers of ``cap`` (grown until they fit)."""
+    while True:
+        ts = np.empty(cap)
+        ys = np.empty((cap, _N))
+        seg_of = np.empty(cap, dtype=np.int64)
+        seg_t = np.empty((cap, 2))
+        seg_mode = np.empty((cap, 4), dtype=np.int64)
+        ev_t = np.empty(cap)
+        ev_kind = np.empty(cap, dtype=np.int64)
+        counts = np.zeros(5, dtype=np.int64)
+        status, t_fail = run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys,
+                                  seg_of, seg_t, seg_mode, ev_t, ev_kind, series, counts)
+        if status != _FULL:
+            break
+        cap *= 4
+    n = counts[0]
+    out[:] = math.nan
+    out[0] = status
+    out[1] = t_fail
+    out[2] = counts[3]
+    out[3] = counts[4]
+    out[4] = counts[2]
+    if status != _OK:
+        for i in range(series.shape[1]):
+            if t_eval[i] > t_fail:
+                series[:, i] = math.nan
+        yend[:] = math.nan
+        return
+    Zdd, zdd, fc, ph = sample_forces(par, paper, ys, seg_of, seg_mode, n)
+    acc = Zdd + zdd
+    out[5], out[6] = refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd[:n], acc[:n])
+    out[7], out[8] = sample_budget(par, paper, ys, n)
+    out[9], out[10] = _synchronism(ts, ys, n)
+    lo = 0.0
+    for i in range(n):
+        lo = min(lo, ys[i, 2])
+    out[11] = lo
+    yend[:] = ys[n - 1]
+
+
+@njit(cache=True, parallel=True)
+def run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
+    """Many drops, one per row of ``pars`` (and of ``y0s``, ``atols``), spread over the cores.
+
+    Returns ``(out, yend, series)``: ``out`` (n, :data:`N_OUT_SCALARS`) holds per drop the
+    status code, the failure time [s], nfev, nsteps, events, the refined peaks of ``|Z''|``
+    and ``|Z'' + z''|`` [m/s^2], ``e0`` and the budget closure [J], the synchronism ``T``
+    [s] and value [m^2/s] and the lowest ``z`` [m]; ``yend`` (n, 12) the final states;
+    ``series`` (n, 4, len(t_eval)) ``Z``, ``z``, ``Z''``, ``Z'' + z''`` at ``t_eval``.
+    """
+    n = pars.shape[0]
+    out = np.empty((n, N_OUT_SCALARS))
+    yend = np.empty((n, _N))
+    series = np.full((n, 4, t_eval.shape[0]), math.nan)
+    for i in prange(n):
+        _one_lane(pars[i], y0s[i], paper, t_end, rtol, atols[i], max_step, t_eval, cap,
+                  series[i], out[i], yend[i])
+    return out, yend, series

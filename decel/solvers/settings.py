@@ -1,0 +1,199 @@
+"""The contract shared by the two paths of a drop: the reference and the compiled kernel.
+
+- :data:`PARAM_FIELDS` and the indices ``I_<field>``: the parameters of a drop as one float
+  array, derived once from :class:`~decel.model.params.DropParams` (:func:`param_array`);
+- :class:`EventKind`: the event vocabulary, the rows of :data:`decel.model.events.EVENT_TABLE`;
+- :class:`Status`: the failure vocabulary, a code and a message per reason (as diffrax's
+  ``RESULTS``);
+- :data:`SETTINGS`: the solver constants (first contact step, Zeno limit, refinement,
+  tolerance scales), each once, with its unit;
+- :func:`tolerance_scale`: the per-component scale of the absolute tolerance.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from enum import IntEnum
+
+import numpy as np
+
+from decel.model.events import EVENT_KINDS
+from decel.model.params import UNITS, DropParams
+from decel.model.synchrony import Z_RESOLUTION
+
+__all__ = ["PARAM_FIELDS", "param_array", "EventKind", "Status", "Settings", "SETTINGS",
+           "tolerance_scale", "RTOL_DEFAULT", "RTOL_RANGE"]
+
+#: the numeric fields of DropParams in declaration order, then the payload flag (1.0 / 0.0)
+PARAM_FIELDS: tuple[str, ...] = tuple(
+    f.name for f in fields(DropParams) if f.name in UNITS) + ("payload",)
+_INDEX = {name: i for i, name in enumerate(PARAM_FIELDS)}
+I_M = _INDEX["M"]
+I_m = _INDEX["m"]
+I_k = _INDEX["k"]
+I_l0 = _INDEX["l0"]
+I_l1 = _INDEX["l1"]
+I_L0 = _INDEX["L0"]
+I_a = _INDEX["a"]
+I_b = _INDEX["b"]
+I_c = _INDEX["c"]
+I_e_c = _INDEX["e_c"]
+I_K = _INDEX["K"]
+I_A = _INDEX["A"]
+I_B = _INDEX["B"]
+I_Delta = _INDEX["Delta"]
+I_Ba = _INDEX["Ba"]
+I_alpha = _INDEX["alpha"]
+I_delta = _INDEX["delta"]
+I_V0 = _INDEX["V0"]
+I_gap = _INDEX["gap"]
+I_g = _INDEX["g"]
+I_payload = _INDEX["payload"]
+
+RTOL_DEFAULT = 1e-8  # default relative tolerance of simulate and sweep [-]
+RTOL_RANGE = (0.0, 0.1)  # open interval of accepted relative tolerances [-]
+
+
+def param_array(p: DropParams) -> np.ndarray:
+    """The parameters of ``p`` as a float array in the order of :data:`PARAM_FIELDS`.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``len(PARAM_FIELDS)`` floats in SI units (the payload flag as 1.0 or 0.0).
+
+    Examples
+    --------
+    >>> from decel.model import DropParams
+    >>> a = param_array(DropParams(k=2000.0))
+    >>> a[PARAM_FIELDS.index("k")], a[-1]
+    (np.float64(2000.0), np.float64(1.0))
+    """
+    return np.array([float(getattr(p, name)) for name in PARAM_FIELDS])
+
+
+class EventKind(IntEnum):
+    """The events of the model, numbered in the order of :data:`decel.model.events.EVENT_TABLE`.
+
+    ``EventKind.Z_turn.label`` is the table's name (``"Z-turn"``).
+    """
+
+    touch = 0
+    lift = 1
+    bottom = 2
+    phase = 3
+    Z_turn = 4
+    Z_release = 5
+    z_turn = 6
+    z_release = 7
+
+    @property
+    def label(self) -> str:
+        """The event's name in :data:`decel.model.events.EVENT_TABLE` [-]."""
+        return EVENT_KINDS[self.value]
+
+
+class Status(IntEnum):
+    """How a drop ended: 0 is success, every other code is a failure with its message."""
+
+    success = 0
+    bottomed_out = 1
+    zeno = 2
+    too_many_segments = 3
+    too_many_steps = 4
+    step_underflow = 5
+    non_finite = 6
+    buffer_full = 7
+
+    @property
+    def message(self) -> str:
+        """What the code means, as a sentence [-]."""
+        return _MESSAGES[self]
+
+
+_MESSAGES = {
+    Status.success: "success",
+    Status.bottomed_out: "the deflection reached L0 (container centre at the ground); the "
+                         "contact model does not apply",
+    Status.zeno: "events accumulate without time advancing (Zeno)",
+    Status.too_many_segments: "more than max_segments smooth segments",
+    Status.too_many_steps: "more than max_steps steps in one segment",
+    Status.step_underflow: "the step size underflows the time",
+    Status.non_finite: "non-finite state or derivative in a step",
+    Status.buffer_full: "an output buffer of the kernel was too small (internal; retried)",
+}
+
+
+@dataclass(frozen=True, kw_only=True)
+class Settings:
+    """Solver constants shared by the reference path and the compiled kernel.
+
+    Attributes
+    ----------
+    touch_time : float
+        A contact segment starting at zero deflection begins with a step of ``rtol`` times
+        this [s]: the ``sqrt(e)`` force has a kink the error estimate of a normal first step
+        misses (tests/test_drop.py measures the energy drift it removes).
+    sync_time : float
+        Time scale of the synchronism integral's absolute tolerance [s].
+    max_segments : int
+        Safety limit on the number of smooth segments of one drop [-].
+    max_zero_segments : int
+        Consecutive zero-length segments tolerated before a Zeno failure [-].
+    max_steps : int
+        Accepted steps allowed in one segment [-].
+    refine_substeps : int
+        Fixed sub-steps per step of the peak refinement [-].
+    peak_band : float
+        Steps whose end samples reach ``1 - peak_band`` of the largest are refined [-].
+    peak_steps : int
+        At most this many candidate steps are refined per peak [-].
+    z_resolution : float
+        Smallest relative travel between two counted turning points of the payload [m].
+    root_iterations : int
+        Iteration limit of the event location (Brent's method) [-].
+    root_xtol : float
+        Bracket width at which an event's step fraction is accepted [-].
+    """
+
+    touch_time: float = 0.1
+    sync_time: float = 0.01
+    max_segments: int = 100_000
+    max_zero_segments: int = 50
+    max_steps: int = 1_000_000
+    refine_substeps: int = 8
+    peak_band: float = 1e-2
+    peak_steps: int = 8
+    z_resolution: float = Z_RESOLUTION
+    root_iterations: int = 100
+    root_xtol: float = 1e-15
+
+
+#: the settings in force
+SETTINGS = Settings()
+
+
+def tolerance_scale(p: DropParams) -> np.ndarray:
+    """Per-component scale of the absolute tolerance: ``atol = atol_scale * this``.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+
+    Returns
+    -------
+    numpy.ndarray
+        12 scales in the units of the state (:mod:`decel.model.equations`): ``L0`` [m],
+        ``V0`` [m/s], ``l1`` [m], ``V0`` [m/s], the impact energy ``(M + m) V0^2 / 2`` [J]
+        for the seven energy entries and ``V0^2 sync_time`` [m^2/s].
+    """
+    e_scale = 0.5 * (p.M + p.m) * p.V0**2
+    return np.array([p.L0, p.V0, p.l1, p.V0] + [e_scale] * 7
+                    + [p.V0 * p.V0 * SETTINGS.sync_time])
+
