@@ -47,7 +47,8 @@ def _u2(e, p):
 def shell_energy(Z, p: DropParams):
     """Shell elastic energy [J] at container height ``Z`` [m] (zero out of contact).
 
-    ``p`` may also hold arrays (one entry per drop, :class:`decel.solvers.batch.model.LaneParams`)
+    ``p`` may also hold arrays (one entry per drop,
+    as :func:`decel.solvers.sweep` passes them)
     that broadcast against ``Z``.
     """
     Z = np.asarray(Z, dtype=float)

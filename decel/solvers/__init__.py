@@ -6,7 +6,12 @@
   its :class:`DropResult`;
 - :mod:`decel.solvers.peaks`: refinement of the peak accelerations between steps;
 - :mod:`decel.solvers.sweeps`: :func:`sweep` and :func:`sweep_points`, many drops at once on
-  the batched engine (:mod:`decel.solvers.batch`).
+  the compiled kernel (:mod:`decel.solvers.kernel`);
+- :mod:`decel.solvers.kernel`: the same event-driven algorithm compiled with numba, for one
+  drop and for many (threads over the cores, or chunks on any executor);
+- :mod:`decel.solvers.settings`: the contract of both paths (parameter order, event and
+  status vocabularies, solver constants);
+- :mod:`decel.solvers.naive`: plain ``solve_ivp`` with ``sign()`` terms, for comparison.
 """
 
 from __future__ import annotations

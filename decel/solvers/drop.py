@@ -21,16 +21,25 @@ from decel.model.equations import N_STATE, VARIANTS, Mode, forces, rhs
 from decel.model.events import Switcher
 from decel.model.params import DropParams
 from decel.model.synchrony import synchronism
+from decel.solvers import kernel
 from decel.solvers.peaks import refine_peak
+from decel.solvers.settings import (
+    RTOL_DEFAULT,
+    RTOL_RANGE,
+    SETTINGS,
+    EventKind,
+    Status,
+    param_array,
+    tolerance_scale,
+)
 from decel.solvers.stepper import SolverError, integrate_segment
 from decel.springs import equilibrium
 
-__all__ = ["simulate", "DropResult", "Segment", "Event", "SolverError", "initial_state"]
+__all__ = ["simulate", "DropResult", "Segment", "Event", "SolverError", "initial_state",
+           "ENGINES"]
 
-_MAX_SEGMENTS = 100_000  # safety limit on the number of smooth segments [-]
-_MAX_ZERO_SEGMENTS = 50  # consecutive zero-length segments tolerated before a Zeno error [-]
-_S_TIME = 0.01  # time scale of the synchronism integral's absolute tolerance [s]
-_TOUCH_TIME = 0.1  # first step of a contact segment starting at e = 0 is rtol * this [s]
+ENGINES = ("compiled", "reference")  # the two paths of simulate [-]
+_SAMPLE_CAPACITY = 4096  # first size of the compiled path's sample buffers (grown as needed)
 
 
 @dataclass(frozen=True)
@@ -106,29 +115,45 @@ def simulate(
     *,
     t_end: float,
     variant: str = "consistent",
-    rtol: float = 1e-8,
-    atol: float | None = None,
+    rtol: float = RTOL_DEFAULT,
+    atol_scale: float | None = None,
     max_step: float = math.inf,
+    engine: str = "compiled",
 ) -> DropResult:
     """Simulate one drop from t = 0 (impact, or ``gap`` above it) to ``t_end``.
 
     Parameters
     ----------
-    params : the drop (:class:`decel.model.params.DropParams`).
-    t_end : simulated time [s], > 0.
-    variant : ``"consistent"`` (default) or ``"paper"`` (:mod:`decel.model.equations`).
-    rtol : relative tolerance [-], in (0, 0.1).
-    atol : absolute tolerance, scaled per component: ``atol * (L0, V0, l1, V0, E0, ...)``
-        with ``E0`` the initial kinetic energy; default ``rtol``.
-    max_step : largest step [s].
+    params : DropParams
+        The drop (:class:`decel.model.params.DropParams`).
+    t_end : float
+        Simulated time [s], > 0.
+    variant : str
+        ``"consistent"`` (default) or ``"paper"`` (:mod:`decel.model.equations`).
+    rtol : float
+        Relative tolerance [-], in (0, 0.1).
+    atol_scale : float, optional
+        Dimensionless scale of the absolute tolerance: component ``i`` gets
+        ``atol_scale * tolerance_scale(params)[i]`` (``L0``, ``V0``, ``l1``, ``V0``, the impact
+        energy, ...; :func:`decel.solvers.settings.tolerance_scale`); default ``rtol``.
+    max_step : float
+        Largest step [s].
+    engine : str
+        ``"compiled"`` (default: the numba kernel :mod:`decel.solvers.kernel`) or
+        ``"reference"`` (the readable Python path of this module); both take the same steps
+        and agree to 1e-9 (tests/test_kernel.py).
 
     Returns
     -------
     DropResult
+        Samples, events, segments, energy budget and refined peaks.
 
     Raises
     ------
-    ValueError : bad arguments. SolverError : the integration failed (message gives t).
+    ValueError
+        Bad arguments.
+    SolverError
+        The integration failed (the message gives the time and the reason).
 
     Examples
     --------
@@ -140,14 +165,19 @@ def simulate(
         raise ValueError(f"params = {params!r}: must be a decel.DropParams")
     t_end = v.positive("t_end", t_end, "s")
     v.choice("variant", variant, VARIANTS)
-    rtol = v.in_range("rtol", rtol, 0.0, 0.1, "-")
-    atol_rel = rtol if atol is None else v.positive("atol", atol, "-")
+    v.choice("engine", engine, ENGINES)
+    rtol = v.in_range("rtol", rtol, *RTOL_RANGE, "-")
+    atol_rel = rtol if atol_scale is None else v.positive("atol_scale", atol_scale, "-")
     max_step = v.positive("max_step", max_step, "s") if max_step != math.inf else math.inf
-    p = params
+    if engine == "compiled":
+        return _simulate_compiled(params, t_end, variant, rtol, atol_rel, max_step)
+    return _simulate_reference(params, t_end, variant, rtol, atol_rel, max_step)
+
+
+def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropResult:
+    """The readable path: segments by :func:`decel.solvers.stepper.integrate_segment`."""
     y = initial_state(p)
-    e_scale = 0.5 * (p.M + p.m) * p.V0**2
-    scale = [p.L0, p.V0, p.l1, p.V0] + [e_scale] * 7 + [p.V0 * p.V0 * _S_TIME]
-    atol_v = [atol_rel * s for s in scale]
+    atol_v = [atol_rel * s for s in tolerance_scale(p).tolist()]
     sw = Switcher(p, variant)
     contact = p.gap == 0.0
     mode = Mode(contact, 1, -1, 1)
@@ -157,7 +187,7 @@ def simulate(
     # estimate of a normal first step misses it by orders of magnitude, so such a segment
     # starts with a step of rtol * 0.1 s (steps then grow up to 10x each; measured in
     # tests/test_drop.py: the energy drift falls from ~450 rtol to ~25 rtol).
-    h_touch = rtol * _TOUCH_TIME
+    h_touch = rtol * SETTINGS.touch_time
     t, h = 0.0, (h_touch if contact else None)
     ts: list[float] = []
     ys: list[list[float]] = []
@@ -166,8 +196,8 @@ def simulate(
     events: list[Event] = []
     nfev = nsteps = zero_run = 0
     while True:
-        if len(segments) >= _MAX_SEGMENTS:
-            raise SolverError(f"t = {t:.9g} s: more than {_MAX_SEGMENTS} segments")
+        if len(segments) >= SETTINGS.max_segments:
+            raise SolverError(f"t = {t:.9g} s: {Status.too_many_segments.message}")
         named = sw.guards(mode)
         seg = integrate_segment(
             lambda tt, yy, mode=mode: rhs(tt, yy, p, mode, variant), t, y, t_end, rtol=rtol,
@@ -181,18 +211,15 @@ def simulate(
         t_new = seg.ts[-1]
         segments.append(Segment(t, t_new, mode))
         zero_run = zero_run + 1 if t_new == t else 0
-        if zero_run > _MAX_ZERO_SEGMENTS:
-            raise SolverError(f"t = {t:.9g} s: events accumulate without time advancing (Zeno)")
+        if zero_run > SETTINGS.max_zero_segments:
+            raise SolverError(f"t = {t:.9g} s: {Status.zeno.message}")
         if seg.fired is None:
             break
         kind = named[seg.fired][0]
         y = list(seg.ys[-1])
         mode = sw.switch(kind, y, mode)
         if mode is None:
-            raise SolverError(
-                f"t = {t_new:.9g} s: the deflection reached L0 = {p.L0} m (container centre at "
-                "the ground); the contact model does not apply"
-            )
+            raise SolverError(f"t = {t_new:.9g} s: {Status.bottomed_out.message}")
         events.append(Event(t_new, kind))
         t, h = t_new, seg.h
         if kind == "touch":
@@ -209,23 +236,62 @@ def _assemble(p, variant, ts, ys, seg_of, segments, events, nfev, nsteps) -> Dro
         fr = forces(ys[i], p, mode, variant)
         Zdd[i], zdd[i], fc[i] = fr.Zdd, fr.zdd, fr.elastic
         ph[i] = mode.phase if mode.contact else 0
-    energy = budget(Y, p, variant)
-    for arr in (*energy.values(), Y):
-        arr.setflags(write=False)
-    phase = ph.astype(int)
-    t = np.array(ts)
-    for arr in (Zdd, zdd, fc, phase, t):
-        arr.setflags(write=False)
-    acc = Zdd + zdd
-    acc.setflags(write=False)
     peak_Z = refine_peak(p, variant, ts, seg_of, ys, segments, Zdd, payload=False)
-    peak_z = refine_peak(p, variant, ts, seg_of, ys, segments, acc, payload=True)
+    peak_z = refine_peak(p, variant, ts, seg_of, ys, segments, Zdd + zdd, payload=True)
     sync_T, sync = synchronism(ts, Y[3], Y[11], Y[2])
+    return _result(p, variant, np.array(ts), Y, Zdd, zdd, fc, ph, tuple(segments),
+                   tuple(events), peak_Z, peak_z, sync_T, sync, nfev, nsteps)
+
+
+def _result(p, variant, t, Y, Zdd, zdd, fc, ph, segments, events, peak_Z, peak_z, sync_T,
+            sync, nfev, nsteps) -> DropResult:
+    """The immutable :class:`DropResult` of either path."""
+    energy = budget(Y, p, variant)
+    phase = np.asarray(ph).astype(int)
+    acc = Zdd + zdd
+    for arr in (*energy.values(), Y, Zdd, zdd, fc, phase, t, acc):
+        arr.setflags(write=False)
     return DropResult(
         t=t, Z=Y[0], z=Y[2], Zdot=Y[1], zdot=Y[3], Zddot=Zdd, zddot=zdd,
         payload_acceleration=acc, contact_force=fc, phase=phase,
-        energy=MappingProxyType(energy), segments=tuple(segments), events=tuple(events),
-        peak_container_acceleration=peak_Z, peak_payload_acceleration=peak_z,
+        energy=MappingProxyType(energy), segments=segments, events=events,
+        peak_container_acceleration=float(peak_Z), peak_payload_acceleration=float(peak_z),
         synchronism=sync, synchronism_time=sync_T, params=p,
-        variant=variant, status="success", nfev=nfev, nsteps=nsteps,
+        variant=variant, status="success", nfev=int(nfev), nsteps=int(nsteps),
     )
+
+
+def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropResult:
+    """The compiled path: :func:`decel.solvers.kernel.run_drop`, buffers grown as needed."""
+    par = param_array(p)
+    y0 = np.array(initial_state(p))
+    atol = atol_rel * tolerance_scale(p)
+    paper = variant == "paper"
+    cap = _SAMPLE_CAPACITY
+    no_eval = np.zeros(0)
+    while True:
+        ts, ys = np.empty(cap), np.empty((cap, N_STATE))
+        seg_of, seg_t = np.empty(cap, dtype=np.int64), np.empty((cap, 2))
+        seg_mode, ev_t = np.empty((cap, 4), dtype=np.int64), np.empty(cap)
+        ev_kind, counts = np.empty(cap, dtype=np.int64), np.zeros(5, dtype=np.int64)
+        status, t_fail = kernel.run_drop(par, y0, paper, t_end, rtol, atol, max_step, no_eval,
+                                         ts, ys, seg_of, seg_t, seg_mode, ev_t, ev_kind,
+                                         np.zeros((4, 0)), counts)
+        if status != Status.buffer_full:
+            break
+        cap *= 4
+    if status != Status.success:
+        raise SolverError(f"t = {t_fail:.9g} s: {Status(status).message}")
+    n, n_g, n_e, nfev, nsteps = (int(c) for c in counts)
+    ts, ys, seg_of = ts[:n], ys[:n], seg_of[:n]
+    Zdd, zdd, fc, ph = kernel.sample_forces(par, paper, ys, seg_of, seg_mode, n)
+    acc = Zdd + zdd
+    peak_Z, peak_z = kernel.refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc)
+    T, S = kernel.synchronism_of(ts, ys, n)
+    segments = tuple(Segment(float(seg_t[i, 0]), float(seg_t[i, 1]),
+                             Mode(bool(seg_mode[i, 0]), int(seg_mode[i, 1]), int(seg_mode[i, 2]),
+                                  int(seg_mode[i, 3]))) for i in range(n_g))
+    events = tuple(Event(float(ev_t[i]), EventKind(int(ev_kind[i])).label) for i in range(n_e))
+    return _result(p, variant, ts, ys.T.copy(), Zdd, zdd, fc, ph, segments, events, peak_Z,
+                   peak_z, None if math.isnan(T) else float(T),
+                   None if math.isnan(S) else float(S), nfev, nsteps)

@@ -31,15 +31,17 @@ from numba import njit, prange
 from decel.solvers.settings import (
     I_A,
     I_B,
+    I_K,
     I_L0,
     I_M,
-    I_K,
-    I_Ba,
-    I_Delta,
+    SETTINGS,
+    EventKind,
     I_a,
     I_alpha,
     I_b,
+    I_Ba,
     I_c,
+    I_Delta,
     I_delta,
     I_e_c,
     I_g,
@@ -49,8 +51,6 @@ from decel.solvers.settings import (
     I_l1,
     I_m,
     I_payload,
-    SETTINGS,
-    EventKind,
     Status,
 )
 from decel.solvers.stepper import (
@@ -67,7 +67,7 @@ from decel.solvers.stepper import (
 )
 
 __all__ = ["run_drop", "run_many", "sample_forces", "refine_peaks", "sample_budget",
-           "N_OUT_SCALARS"]
+           "synchronism_of", "forces", "N_OUT_SCALARS"]
 
 _N = 12  # state length [-] (decel.model.equations.N_STATE)
 _NG = 8  # guard kinds [-]
@@ -425,7 +425,6 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     g_prev = np.zeros(_NG)
     g_new = np.zeros(_NG)
     armed = np.zeros(_NG, dtype=np.bool_)
-    payload = par[I_payload] != 0.0
     contact = par[I_gap] == 0.0
     phase, sZ, sz = 1, -1, 1
     sz = _payload_turn(y, par, contact, phase, sZ, sz, paper)
@@ -721,7 +720,7 @@ def sample_budget(par, paper, ys, n):
 
 
 @njit(cache=True)
-def _synchronism(ts, ys, n):
+def synchronism_of(ts, ys, n):
     """``(T, value)`` of :class:`decel.model.synchrony.SyncTracker` (NaN if incomplete)."""
     prev = 0.0
     t_a = zd_a = S_a = 0.0
@@ -775,7 +774,7 @@ def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, 
     acc = Zdd + zdd
     out[5], out[6] = refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd[:n], acc[:n])
     out[7], out[8] = sample_budget(par, paper, ys, n)
-    out[9], out[10] = _synchronism(ts, ys, n)
+    out[9], out[10] = synchronism_of(ts, ys, n)
     lo = 0.0
     for i in range(n):
         lo = min(lo, ys[i, 2])

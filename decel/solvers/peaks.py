@@ -2,7 +2,7 @@
 
 The largest ``|Z''|`` and ``|Z'' + z''|`` [m/s^2] of a drop are refined by integrating the
 candidate steps again in fixed sub-steps (:func:`refine_peak`, :func:`refine_window`), so
-they do not depend on where the steps fell. The batched twin is in :mod:`decel.solvers.batch.peaks`.
+they do not depend on where the steps fell. The compiled twin is in :mod:`decel.solvers.kernel`.
 Re-exported by :mod:`decel.solvers.drop`.
 """
 
@@ -25,8 +25,8 @@ PEAK_STEPS = 8  # at most this many candidate steps are refined per lane [-]
 def refine_window(p, variant, t0, y0, t1, mode, payload: bool) -> float:
     """Largest ``|Z''|`` (or ``|Z'' + z''|``) [m/s^2] over one step from ``(t0, y0)`` to
     ``t1`` in ``mode``: 8 fixed Dormand-Prince sub-steps and a parabola through the best
-    sub-sample and its neighbours (``-inf`` for an empty step). The scalar twin of
-    :func:`decel.solvers.batch.lanes.refine_window`."""
+    sub-sample and its neighbours (``-inf`` for an empty step). The compiled twin is
+    ``decel.solvers.kernel._refine_window``."""
     if t1 <= t0:
         return -math.inf
     h = (t1 - t0) / REFINE_SUBSTEPS

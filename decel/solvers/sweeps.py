@@ -1,36 +1,44 @@
-"""Many drops over a parameter grid: :func:`sweep` and its :class:`SweepResult`.
+"""Many drops: :func:`sweep` over a parameter grid, :func:`sweep_points` over any list.
 
-The grid is the Cartesian product of the values given for one or more fields of
-:class:`~decel.model.params.DropParams`. All grid points are integrated together by the batched
-engine (:mod:`decel.solvers.batch.lanes`, the same algorithm as :func:`decel.simulate`, lane by
-lane),
-split over worker processes (both cores by default), so no Python work is done per time
-step and per drop.
+Every drop runs the compiled event-driven kernel (:mod:`decel.solvers.kernel`, the algorithm
+of :func:`decel.simulate` step for step), locally on numba's threads over all cores, or in
+chunks on any ``concurrent.futures.Executor`` given as ``executor`` (a process pool, or a
+Dask cluster through ``dask.distributed.Client(...).get_executor()``). Only reduced results
+come back (peaks, synchronism, budget closure and final energies, status), and the series at
+``t_eval`` when asked for.
 """
 
 from __future__ import annotations
 
 import itertools
-import os
+import math
 from collections.abc import Mapping, Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import Executor
 from dataclasses import dataclass, fields
-from multiprocessing import get_context
-from types import MappingProxyType
+from types import MappingProxyType, SimpleNamespace
 
+import numba
 import numpy as np
 
 from decel import _validate as v
 from decel.model.energy import DISSIPATION_KEYS, budget
 from decel.model.equations import VARIANTS
 from decel.model.params import UNITS, DropParams
-from decel.solvers.batch.lanes import run_lanes
-from decel.solvers.batch.model import LaneParams
-from decel.springs import equilibrium
+from decel.solvers import kernel
+from decel.solvers.drop import initial_state
+from decel.solvers.settings import (
+    PARAM_FIELDS,
+    RTOL_DEFAULT,
+    RTOL_RANGE,
+    Status,
+    param_array,
+    tolerance_scale,
+)
 
 __all__ = ["sweep", "sweep_points", "SweepResult"]
 
-_MIN_LANES_PER_WORKER = 64  # below this many drops per worker, one process is faster [-]
+_CHUNK = 2048  # most drops in one task of an executor [-]
+_SAMPLE_CAPACITY = 4096  # first size of a drop's sample buffers in the kernel (grown) [-]
 _SERIES = ("Z", "z", "Zddot", "payload_acceleration")
 
 
@@ -46,7 +54,10 @@ class SweepResult:
     energy : mapping of arrays [J]: ``"initial"``, ``"final"``, ``"dissipated"`` and one
         entry per dissipation channel at ``t_end``, ``"coupling_work"``, ``"closure"`` (the
         largest ``|residual|`` of the budget over the run).
-    status : ``"success"`` or the reason a drop stopped (then its numbers are NaN).
+    status : ``"success"`` or the reason a drop stopped, with its time (then its numbers are
+        NaN); status_code : the :class:`decel.solvers.settings.Status` code of each drop.
+    nsteps : accepted steps of each drop [-]; lowest_z : the lowest payload position
+        relative to the container centre over the run [m].
     t_eval, series : with ``t_eval`` [s], arrays ``Z``, ``z``, ``Zddot``,
         ``payload_acceleration`` of shape ``shape + (len(t_eval),)``.
     """
@@ -59,7 +70,9 @@ class SweepResult:
     synchronism_complete: np.ndarray
     energy: MappingProxyType
     status: np.ndarray
+    status_code: np.ndarray
     nsteps: np.ndarray
+    lowest_z: np.ndarray
     t_eval: np.ndarray | None
     series: MappingProxyType | None
     base: DropParams
@@ -92,18 +105,18 @@ def _grid(params: DropParams, over: Mapping[str, Sequence[float]]):
     return axes, shape, points
 
 
-def _z0(p: DropParams) -> float:
-    if p.payload and p.payload_start == "equilibrium":
+def _lane_inputs(points, atol_rel):
+    """Per-lane parameter rows, initial states and absolute tolerances."""
+    pars = np.array([param_array(p) for p in points])
+    y0s = np.array([initial_state(p) for p in points])
+    atols = np.array([atol_rel * tolerance_scale(p) for p in points])
+    return pars, y0s, atols
 
-        return equilibrium(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)
-    return 0.0
 
-
-def _run_chunk(args):
-    points, kw = args
-    lanes = LaneParams.stack(points)
-    z0 = np.array([_z0(p) for p in points])
-    return run_lanes(lanes, z0, **kw)
+def _run_chunk(pars, y0s, atols, paper, t_end, rtol, max_step, t_eval):
+    """One chunk of drops on the compiled kernel (the task an executor runs)."""
+    return kernel.run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval,
+                           _SAMPLE_CAPACITY)
 
 
 def sweep(
@@ -112,10 +125,11 @@ def sweep(
     over: Mapping[str, Sequence[float]],
     t_end: float,
     variant: str = "consistent",
-    rtol: float = 1e-8,
-    atol: float | None = None,
+    rtol: float = RTOL_DEFAULT,
+    atol_scale: float | None = None,
     t_eval: Sequence[float] | None = None,
     workers: int | None = None,
+    executor: Executor | None = None,
 ) -> SweepResult:
     """Run one drop per point of the grid ``over`` (fields of ``params`` -> values).
     Parameters
@@ -124,7 +138,10 @@ def sweep(
     over : e.g. ``{"k": np.linspace(500, 3000, 200)}`` or several fields (Cartesian grid).
     t_end : simulated time [s]; variant, rtol, atol : as :func:`decel.simulate`.
     t_eval : times [s] in [0, t_end] at which to keep the series (optional).
-    workers : processes to use (default: the machine's cores, at most 2 here); 1 runs inline.
+    workers : threads of the local compiled engine (default: numba's, all cores); with an
+        ``executor``, the chunks are sized for this many workers.
+    executor : any ``concurrent.futures.Executor`` (a process pool, a Dask client's
+        ``get_executor()``): the drops go to it in chunks of at most 2048; default local.
 
     Examples
     --------
@@ -136,7 +153,8 @@ def sweep(
     """
     axes, shape, points = _grid(params, over)
     return _run_points(points, axes, shape, params, t_end=t_end, variant=variant, rtol=rtol,
-                       atol=atol, t_eval=t_eval, workers=workers)
+                       atol_scale=atol_scale, t_eval=t_eval, workers=workers,
+                       executor=executor)
 
 
 def sweep_points(
@@ -144,10 +162,11 @@ def sweep_points(
     *,
     t_end: float,
     variant: str = "consistent",
-    rtol: float = 1e-8,
-    atol: float | None = None,
+    rtol: float = RTOL_DEFAULT,
+    atol_scale: float | None = None,
     t_eval: Sequence[float] | None = None,
     workers: int | None = None,
+    executor: Executor | None = None,
 ) -> SweepResult:
     """Run one drop per entry of ``points`` (any DropParams, not a grid), all batched.
     The result has ``shape == (len(points),)`` and ``axes == {"point": 0 .. n-1}``;
@@ -166,69 +185,83 @@ def sweep_points(
         raise ValueError("points: must be a non-empty sequence of decel.model.params.DropParams")
     axes = {"point": np.arange(len(points), dtype=float)}
     return _run_points(points, axes, (len(points),), points[0], t_end=t_end, variant=variant,
-                       rtol=rtol, atol=atol, t_eval=t_eval, workers=workers)
+                       rtol=rtol, atol_scale=atol_scale, t_eval=t_eval, workers=workers,
+                       executor=executor)
 
 
-def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol, t_eval, workers):
+def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, t_eval, workers,
+                executor):
     t_end = v.positive("t_end", t_end, "s")
     v.choice("variant", variant, VARIANTS)
-    rtol = v.in_range("rtol", rtol, 0.0, 0.1, "-")
-    atol_rel = rtol if atol is None else v.positive("atol", atol, "-")
-    te = None
+    rtol = v.in_range("rtol", rtol, *RTOL_RANGE, "-")
+    atol_rel = rtol if atol_scale is None else v.positive("atol_scale", atol_scale, "-")
+    te = np.zeros(0)
     if t_eval is not None:
         te = np.asarray(t_eval, dtype=float).ravel()
         if te.size == 0 or not np.all(np.isfinite(te)) or te.min() < 0.0 or te.max() > t_end:
             raise ValueError(f"t_eval [s]: must be finite values in [0, t_end = {t_end}]")
         if np.any(np.diff(te) <= 0.0):
             raise ValueError("t_eval [s]: must be strictly increasing")
-    if workers is None:
-        workers = min(os.cpu_count() or 1, 2)
-    workers = int(v.positive("workers", workers, "-"))
+    if workers is not None:
+        workers = int(v.positive("workers", workers, "-"))
+    if executor is not None and not isinstance(executor, Executor):
+        raise ValueError(f"executor = {executor!r}: must be a concurrent.futures.Executor")
     n = len(points)
-    workers = max(1, min(workers, n // _MIN_LANES_PER_WORKER))
-    kw = dict(t_end=t_end, variant=variant, rtol=rtol, atol_rel=atol_rel, t_eval=te)
-    chunks = [points[i::workers] for i in range(workers)]  # interleaved: balanced costs
-    if workers == 1:
-        parts = [_run_chunk((points, kw))]
+    pars, y0s, atols = _lane_inputs(points, atol_rel)
+    paper = variant == "paper"
+    args = (paper, t_end, rtol, math.inf, te)
+    if executor is None:
+        threads = numba.get_num_threads()
+        numba.set_num_threads(min(workers or threads, numba.config.NUMBA_NUM_THREADS))
+        try:
+            out, yend, ser = _run_chunk(pars, y0s, atols, *args)
+        finally:
+            numba.set_num_threads(threads)
     else:
-        with ProcessPoolExecutor(workers, mp_context=get_context("fork")) as ex:
-            parts = list(ex.map(_run_chunk, [(c, kw) for c in chunks]))
-    order = np.concatenate([np.arange(i, n, workers) for i in range(workers)])
-    inv = np.empty(n, dtype=int)
-    inv[order] = np.arange(n)
+        size = max(1, min(_CHUNK, -(-n // (4 * (workers or 1)))))
+        bounds = [(i, min(i + size, n)) for i in range(0, n, size)]
+        futures = [executor.submit(_run_chunk, pars[a:b], y0s[a:b], atols[a:b], *args)
+                   for a, b in bounds]
+        parts = [f.result() for f in futures]
+        out = np.concatenate([p[0] for p in parts])
+        yend = np.concatenate([p[1] for p in parts])
+        ser = np.concatenate([p[2] for p in parts])
+    codes = out[:, 0].astype(int)
+    status = np.array(["success" if c == Status.success else
+                       f"t = {tf:.9g} s: {Status(c).message}" for c, tf in zip(codes, out[:, 1])],
+                      dtype=object).reshape(shape)
 
-    def per_lane(key):
-        return np.concatenate([p[key] for p in parts])[inv].reshape(shape)
+    def lane(col):
+        x = out[:, col].copy()
+        x[codes != Status.success] = np.nan
+        return x.reshape(shape)
 
-    y_end = np.concatenate([p["state_end"] for p in parts], axis=1)[:, inv]
-    energy = {"initial": per_lane("e0"), "closure": per_lane("closure")}
-
-    lanes = LaneParams.stack(points)
-    final = budget(y_end, lanes, variant, e0=energy["initial"].ravel())
+    energy = {"initial": lane(7), "closure": lane(8)}
+    lanes = SimpleNamespace(**{name: pars[:, i] for i, name in enumerate(PARAM_FIELDS)})
+    lanes.payload = pars[:, PARAM_FIELDS.index("payload")] != 0.0
+    final = budget(yend.T, lanes, variant, e0=out[:, 7])
     energy["final"] = final["total"].reshape(shape)
     for key in DISSIPATION_KEYS:
         energy[key] = final[key].reshape(shape)
     energy["dissipated"] = final["dissipated"].reshape(shape)
     energy["coupling_work"] = final["coupling_work"].reshape(shape)
     series = None
-    if te is not None:
-        series = {k: np.concatenate([p[k] for p in parts], axis=0)[inv].reshape(
-            shape + (te.size,)) for k in _SERIES}
+    if t_eval is not None:
+        series = {k: ser[:, i].reshape(shape + (te.size,)) for i, k in enumerate(_SERIES)}
         for arr in series.values():
             arr.setflags(write=False)
-    sync = per_lane("synchronism")
-    out = dict(
-        peak_container_acceleration=per_lane("peak_container_acceleration"),
-        peak_payload_acceleration=per_lane("peak_payload_acceleration"),
-        synchronism=sync, synchronism_time=per_lane("synchronism_time"),
-        synchronism_complete=~np.isnan(sync), status=per_lane("status"),
-        nsteps=per_lane("nsteps"),
+    sync = lane(10)
+    result = dict(
+        peak_container_acceleration=lane(5), peak_payload_acceleration=lane(6),
+        synchronism=sync, synchronism_time=lane(9), synchronism_complete=~np.isnan(sync),
+        status=status, status_code=codes.reshape(shape), nsteps=out[:, 3].astype(int).reshape(
+            shape), lowest_z=lane(11),
     )
-    for arr in list(out.values()) + list(energy.values()):
+    for arr in list(result.values()) + list(energy.values()):
         arr.setflags(write=False)
     return SweepResult(
         axes=MappingProxyType({k: a.copy() for k, a in axes.items()}), shape=shape,
-        energy=MappingProxyType(energy), t_eval=te,
+        energy=MappingProxyType(energy), t_eval=None if t_eval is None else te,
         series=None if series is None else MappingProxyType(series), base=base,
-        points=tuple(points), variant=variant, **out,
+        points=tuple(points), variant=variant, **result,
     )

@@ -526,12 +526,6 @@ def damping_reading_equations() -> tuple[dict[int, sp.Expr], tuple[sp.Symbol, sp
         single fraction.
     unknowns : tuple of sympy.Symbol
         ``(A_p, alpha_p)``, the printed dampers read as rates [1/s].
-
-    Examples
-    --------
-    >>> eqs, unknowns = damping_reading_equations()
-    >>> sorted(eqs), unknowns
-    ([1, 2, 3], (A_p, alpha_p))
     """
     s = symbols()
     Ap, alp = sp.symbols("A_p alpha_p")
