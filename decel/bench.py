@@ -24,6 +24,9 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import subprocess
+import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -33,10 +36,10 @@ import yaml
 from nbclient import NotebookClient
 from scipy.integrate import solve_ivp
 
-from decel.paper.presets import CONTOUR_K_RANGE, CONTOUR_PANELS, CONTOUR_T_END, PresetMap
+from decel.paper.presets import PRESETS
 from decel.solvers.drop import simulate
 from decel.solvers.naive import solve_with_sign
-from decel.solvers.sweeps import sweep_points
+from decel.solvers.sweeps import sweep
 from decel.springs import force_derivative
 from decel.widgets import drop_explorer
 
@@ -75,6 +78,8 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--skip-grid", action="store_true", help="skip the contour-grid comparison")
     ap.add_argument("--naive", type=float, default=0.0, metavar="SPAN",
                     help="also run plain solve_ivp with sign() terms over SPAN seconds")
+    ap.add_argument("--cold", action="store_true",
+                    help="also time the kernel's compilation with an empty cache (~2 min)")
     ap.add_argument("--widgets", action="store_true",
                     help="only time the drop explorer's updates (decel.widgets)")
     ap.add_argument("--part2-build", action="store_true",
@@ -83,12 +88,16 @@ def main(argv: list[str] | None = None) -> None:
     if args.widgets:
         _widget_bench()
         return
-    p = PresetMap()[args.preset]
+    p = PRESETS[args.preset]
     print(f"preset {args.preset}: t_end = {_T_END} s, rtol = {_RTOL:g}")
     rows = []
     for variant in ("consistent", "paper"):
+        t_py, _ = _best_time(lambda v=variant: simulate(p, t_end=_T_END, variant=v, rtol=_RTOL,
+                                                        engine="reference"), 3)
         t_sim, r = _best_time(
             lambda v=variant: simulate(p, t_end=_T_END, variant=v, rtol=_RTOL), args.repeats)
+        print(f"simulate {variant}: compiled {t_sim * 1e3:.2f} ms, reference path "
+              f"{t_py * 1e3:.2f} ms")
         ref = simulate(p, t_end=_T_END, variant=variant, rtol=_RTOL_REF)
         closure = float(np.max(np.abs(r.energy["residual"])) / r.energy["total"][0])
         dZ = abs(r.peak_container_acceleration / ref.peak_container_acceleration - 1.0)
@@ -112,6 +121,8 @@ def main(argv: list[str] | None = None) -> None:
               f"rtol {_RTOL_REF:g}: {dZ:.1e}, {dz:.1e} relative")
     if not args.skip_grid:
         _grid_bench(args.k_values)
+    if args.cold:
+        _cold_compile()
     if args.part2_build:
         _part2_build_bench()
     if args.naive > 0.0:
@@ -123,28 +134,44 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def _grid_bench(n_k: int) -> None:
-    """The contour figure's grid: one batched call on both cores against a loop of drops."""
-    presets = PresetMap()
-    ks = np.linspace(*CONTOUR_K_RANGE, n_k)
-    points = [presets[name].replace(k=float(k)) for name in CONTOUR_PANELS for k in ks]
-    t_sweep, batched = _best_time(lambda: sweep_points(points, t_end=CONTOUR_T_END), 3)
-    grids = [batched.peak_container_acceleration.reshape(len(CONTOUR_PANELS), n_k),
-             batched.peak_payload_acceleration.reshape(len(CONTOUR_PANELS), n_k)]
+    """200 k values on three presets against a loop of the reference path; a design grid."""
+    ks = np.linspace(300.0, 5000.0, n_k)
+    for name in ("concrete-2m", "energy-balance", "contour-eps6000-H1-damped"):
+        base = PRESETS[name]
+        t_sweep, s = _best_time(lambda b=base: sweep(b, over={"k": ks}, t_end=_T_END), 3)
+        t0 = time.perf_counter()
+        loop = [simulate(base.replace(k=float(k)), t_end=_T_END, engine="reference")
+                for k in ks]
+        t_loop = time.perf_counter() - t0
+        worst = max(abs(s.peak_payload_acceleration[i] / r.peak_payload_acceleration - 1.0)
+                    for i, r in enumerate(loop))
+        print(f"sweep over {n_k} k, {name}, {_T_END} s: {t_sweep:.3f} s against a loop of the "
+              f"reference path {t_loop:.2f} s: {t_loop / t_sweep:.0f}x, peaks agree to "
+              f"{worst:.1e}")
+    base = PRESETS["energy-balance"]
+    grid = {"k": np.linspace(300.0, 5000.0, 100), "V0": np.linspace(2.0, 14.0, 50),
+            "alpha": np.linspace(0.0, 20.0, 20)}
     t0 = time.perf_counter()
-    loops = [[simulate(presets[name].replace(k=float(k)), t_end=CONTOUR_T_END) for k in ks]
-             for name in CONTOUR_PANELS]
-    t_loop = time.perf_counter() - t0
-    worst = 0.0
-    for key, grid in zip(("peak_container_acceleration", "peak_payload_acceleration"), grids):
-        for row, rs in zip(grid, loops):
-            b = np.array([getattr(r, key) for r in rs])
-            worst = max(worst, float(np.max(np.abs(row / b - 1.0))))
-    n = len(CONTOUR_PANELS) * n_k
-    print(f"contour grid: {len(CONTOUR_PANELS)} panels x {n_k} k = {n} drops, "
-          f"{CONTOUR_T_END} s each")
-    print(f"  sweep_points (one batched call, both cores, best of 3): {t_sweep:6.2f} s   "
-          f"loop of simulate: {t_loop:6.2f} s")
-    print(f"  speed-up = {t_loop / t_sweep:5.1f}x   largest peak difference = {worst:.1e} relative")
+    d = sweep(base, over=grid, t_end=_T_END)
+    el = time.perf_counter() - t0
+    print(f"design grid: {d.status.size} drops of {_T_END} s in {el:.1f} s "
+          f"({int(np.sum(d.status_code == 0))} succeeded)")
+
+
+def _cold_compile() -> None:
+    """The kernel's compile time in a fresh process with an empty cache, and the warm load."""
+    code = ("import time; t = time.perf_counter(); import decel; "
+            "decel.simulate(decel.presets['energy-balance'], t_end=0.01); "
+            "decel.sweep(decel.presets['energy-balance'], over={'k': [1e3, 2e3]}, t_end=0.01); "
+            "print(time.perf_counter() - t)")
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        cold = float(subprocess.run([sys.executable, "-c", code], env=env, check=True,
+                                    capture_output=True, text=True).stdout)
+        warm = float(subprocess.run([sys.executable, "-c", code], env=env, check=True,
+                                    capture_output=True, text=True).stdout)
+    print(f"import + first simulate + first sweep: cold (empty numba cache) {cold:.1f} s, "
+          f"warm (cache on disk) {warm:.1f} s")
 
 
 def _widget_bench(n_updates: int = 20) -> None:

@@ -168,7 +168,7 @@ def test_a_dask_cluster_runs_the_same_sweep():
     points = [base.replace(k=k) for k in (700.0, 1500.0, 2900.0)]
     local = decel.sweep_points(points, t_end=0.05)
     with distributed.Client(processes=False, n_workers=1, threads_per_worker=2,
-                            dashboard_address=None, host="127.0.0.1") as client:
+                            dashboard_address=None) as client:  # in-process, no sockets
         remote = decel.sweep_points(points, t_end=0.05, executor=client.get_executor())
     _same_sweeps(local, remote)
 

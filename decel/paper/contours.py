@@ -22,9 +22,8 @@ __all__ = ["panel_sweep", "panel_locking", "panel_k", "panel_times", "N_K", "DT_
 
 N_K = 200  # spring stiffness values per contour panel [-]
 DT_EVAL = 2.5e-4  # spacing of the sampled series of a contour panel [s]
-#: processes of a panel sweep: at 200 drops one is faster than two (measured: forking and
-#: sending the series back cost more than the second core saves)
-PANEL_WORKERS = 1
+#: threads of a panel sweep (None: all cores, the compiled kernel's default)
+PANEL_WORKERS = None
 PANEL_STARTS = ("equilibrium", "unloaded")  # payload starts offered by panel_sweep
 
 
@@ -71,7 +70,7 @@ def panel_sweep(name: str, *, variant: str, payload_start: str = "equilibrium"):
     -------
     SweepResult
         Over ``{"k": panel_k()}`` [N/m], ``t_end = CONTOUR_T_END`` [s], series at
-        :func:`panel_times` [s]; one batched call on ``PANEL_WORKERS`` processes.
+        :func:`panel_times` [s]; one compiled call on ``PANEL_WORKERS`` threads.
 
     Raises
     ------

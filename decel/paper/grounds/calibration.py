@@ -20,6 +20,7 @@ Re-exported by :mod:`decel.paper.grounds`.
 from __future__ import annotations
 
 import math
+import os
 import time
 from collections.abc import Mapping
 from concurrent.futures import ProcessPoolExecutor
@@ -151,7 +152,7 @@ def _refine_task(args):
 
 @cache
 def calibrate(base: DropParams | None = None, *, variant: str = "consistent",
-              workers: int = 2) -> Calibration:
+              workers: int | None = None) -> Calibration:
     """Fit each ground's (stiffness scale, damping or drag) to Table "tab:title2" (cached).
     Concrete is the base's own ground (the base is the fitted 2 m drop on concrete):
     ``Ground("concrete")`` is the identity, not fitted. Each other ground is fitted to its
@@ -171,7 +172,8 @@ def calibrate(base: DropParams | None = None, *, variant: str = "consistent",
     variant : str, optional
         The model variant, ``"consistent"`` (default) or ``"paper"``.
     workers : int, optional
-        Worker processes [-], > 0 (truncated to an integer); default 2.
+        Worker processes [-], > 0 (truncated to an integer); default: all cores
+        (``os.cpu_count()``).
 
     Returns
     -------
@@ -185,7 +187,7 @@ def calibrate(base: DropParams | None = None, *, variant: str = "consistent",
         For an unknown ``variant`` or ``workers`` not > 0.
     """
     v.choice("variant", variant, VARIANTS)
-    workers = int(v.positive("workers", workers, "-"))
+    workers = os.cpu_count() or 1 if workers is None else int(v.positive("workers", workers, "-"))
     base = default_base() if base is None else base
     t0 = time.perf_counter()
     names = list(GROUNDS)
@@ -195,7 +197,7 @@ def calibrate(base: DropParams | None = None, *, variant: str = "consistent",
               for j, n in enumerate(names)}
     families = {loss: next(n for n in fitted if GROUNDS[n].loss == loss) for loss in _W_GRID}
     tasks = [(base, families[loss], s, variant) for loss in _W_GRID for s in _S_GRID]
-    ctx = get_context("fork")
+    ctx = get_context("spawn")  # the start method every platform has
     with ProcessPoolExecutor(workers, mp_context=ctx) as ex:
         grids = list(ex.map(_grid_task, tasks))
         by_loss = {loss: np.stack(grids[i * len(_S_GRID):(i + 1) * len(_S_GRID)])
