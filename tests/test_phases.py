@@ -89,3 +89,14 @@ def test_phases_stay_inside_their_cycle():
         start = touches[p.cycle]
         end = touches[p.cycle + 1] if p.cycle + 1 < len(touches) else np.inf
         assert start <= p.t0 and p.t1 <= end, p
+
+
+def test_payload_oscillations_ignore_rounding_at_a_stop():
+    """A z-turn leaves z' ~ +-1e-15 m/s at its sample; that is a stop, not a reversal."""
+    from types import SimpleNamespace
+
+    t = np.arange(8.0)
+    up_stop_up = SimpleNamespace(t=t, zdot=np.array([1.0, 0.5, -2e-15, 0.0, 0.0, 0.3, 0.6, 0.2]))
+    assert payload_oscillations(up_stop_up) == 0.0
+    reverse = SimpleNamespace(t=t, zdot=np.array([1.0, 0.5, 3e-15, 0.0, -0.2, -0.4, 0.1, 0.3]))
+    assert payload_oscillations(reverse) == 1.0

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillations",
+__all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillations", "REVERSAL_TOL",
            "wall_hit"]
 
 
@@ -174,8 +174,16 @@ def bounces(result) -> int:
     return sum(1 for e in result.events if e.kind == "lift")
 
 
+REVERSAL_TOL = 1e-9  # |z'| below this fraction of its largest value counts as stopped [-]
+
+
 def payload_oscillations(result) -> float:
-    """Full relative oscillations of the payload in the run: sign changes of ``z'`` / 2.
+    """Full relative oscillations of the payload in the run: reversals of ``z'`` / 2.
+
+    A reversal is a change of sign between two samples where the payload moves; samples with
+    ``|z'|`` within :data:`REVERSAL_TOL` of the largest ``|z'|`` count as stopped, so the
+    rounding left at a ``z-turn`` (``z' ~ 1e-15`` m/s either side of zero) and a stick followed
+    by sliding on in the same direction are not reversals.
 
     Parameters
     ----------
@@ -188,8 +196,11 @@ def payload_oscillations(result) -> float:
         Number of sign changes of ``z'`` (:func:`crossings`, both directions) divided by 2
         [-]: a multiple of 0.5.
     """
-    n = crossings(result.t, result.zdot, +1).size + crossings(result.t, result.zdot, -1).size
-    return n / 2.0
+    zd = np.asarray(result.zdot, dtype=float)
+    tol = REVERSAL_TOL * float(np.max(np.abs(zd), initial=0.0))
+    signs = np.sign(np.where(np.abs(zd) <= tol, 0.0, zd))
+    moving = signs[signs != 0.0]  # a stop (z' = 0, or rounding around it) is not a reversal
+    return float(np.count_nonzero(moving[1:] != moving[:-1])) / 2.0
 
 
 def wall_hit(result, *, clearance: float) -> float | None:

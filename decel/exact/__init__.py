@@ -15,6 +15,7 @@ from decel.exact.oscillator import (
     oscillation,
     period,
     shell_potential,
+    shell_potential_mp,
 )
 from decel.exact.phase1 import (
     phase1_max_deflection,
@@ -38,6 +39,7 @@ __all__ = [
     "phase2_time",
     "phase2_time_printed",
     "shell_potential",
+    "shell_potential_mp",
     "period",
     "oscillation",
     "time_quad",

@@ -10,6 +10,8 @@ Precision is set per call with ``mpmath.workdps``. Re-exported by :mod:`decel.ex
 
 from __future__ import annotations
 
+import math
+
 import mpmath
 import numpy as np
 
@@ -29,6 +31,7 @@ from decel.exact.quadrature import _time_quad_mp
 
 __all__ = [
     "shell_potential",
+    "shell_potential_mp",
     "period",
     "oscillation",
 ]
@@ -42,6 +45,46 @@ def _shell_u(z, a, b, c, e_c):
         return 2 * a / 3 * z**1.5 + b / 3 * z**3
     u_c = 2 * a / 3 * e_c**1.5 + b / 3 * e_c**3
     return u_c + 8 * a / 3 * (z**1.5 - e_c**1.5) + c * (z - e_c)
+
+
+def shell_potential_mp(*, a: float, b: float, c: float, e_c: float):
+    """The shell potential ``U(|Z|)`` [J] as a function on mpmath numbers, for quadratures.
+
+    The same potential as :func:`shell_potential` (phase I below ``e_c``, phase II above,
+    continuous at ``e_c``), evaluated in mpmath's working precision so that it can serve as
+    the ``potential`` of :func:`decel.exact.time_quad` and of ``mpmath.findroot``.
+
+    Parameters
+    ----------
+    a : float
+        Coefficient of the ``sqrt(e)`` term of the phase-I force [N/m^(1/2)], >= 0.
+    b : float
+        Coefficient of the ``e^2`` term of the phase-I force [N/m^2], >= 0.
+    c : float
+        Constant force of phase II [N], >= 0.
+    e_c : float
+        Critical deflection [m], > 0; ``math.inf`` for phase I only.
+
+    Returns
+    -------
+    callable
+        ``U(z)`` [J] of an mpmath number ``z`` [m] (any sign), returning an mpmath number.
+
+    Examples
+    --------
+    >>> import math, mpmath
+    >>> U = shell_potential_mp(a=1.0, b=0.0, c=0.0, e_c=math.inf)
+    >>> float(U(mpmath.mpf("0.01")))     # 2/3 a e^(3/2)
+    0.0006666666666666666
+    """
+    mp = tuple(mpmath.mpf(v.nonnegative(name, x, unit)) for name, x, unit in (
+        ("a", a, "N/m^(1/2)"), ("b", b, "N/m^2"), ("c", c, "N")))
+    ec = mpmath.mpf(v.positive("e_c", e_c, "m")) if math.isfinite(e_c) else mpmath.inf
+
+    def potential(z):
+        return _shell_u(z, mp[0], mp[1], mp[2], ec)
+
+    return potential
 
 
 def _osc_args(Z0, a, b, c, e_c, m):

@@ -50,6 +50,20 @@ def shell_energy(Z, p: DropParams):
     ``p`` may also hold arrays (one entry per drop,
     as :func:`decel.solvers.sweep` passes them)
     that broadcast against ``Z``.
+
+    Parameters
+    ----------
+    Z : float or array_like
+        Height of the container's centre of mass above ground [m].
+    p : DropParams
+        The drop (or a namespace of arrays with its fields); ``L0`` [m], ``a`` [N/m^(1/2)],
+        ``K`` [N/m], ``b`` [N/m^2], ``c`` [N] and ``e_c`` [m] are read.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shell energy ``U(L0 - Z)`` [J], of the broadcast shape of ``Z`` and ``p`` (0-d for
+        scalars).
     """
     Z = np.asarray(Z, dtype=float)
     e = np.clip(p.L0 - Z, 0.0, None)
@@ -65,6 +79,26 @@ def budget(y: np.ndarray, p: DropParams, variant: str, e0=None) -> dict[str, np.
 
     ``residual = total + dissipated - coupling_work - e0`` with ``e0`` the first total (or
     the given initial energies, one per column, when ``p`` holds one drop per column).
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        States, shape ``(N_STATE, n)``, one column per sample (or per drop)
+        [m, m/s, m, m/s, J (seven entries), m^2/s].
+    p : DropParams
+        The drop, or a namespace of arrays of its fields with one entry per column (and a
+        boolean ``payload``).
+    variant : str
+        ``"paper"`` or ``"consistent"`` (:mod:`decel.model.equations`) [-].
+    e0 : float or array_like, optional
+        Initial total energy [J] (one per column); default the total of the first column.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Arrays of length ``n`` [J]: ``"kinetic"``, ``"gravity"``, ``"springs"``,
+        ``"shell"``, ``"total"``, one entry per :data:`DISSIPATION_KEYS` channel,
+        ``"dissipated"``, ``"coupling_work"`` and ``"residual"``.
     """
     Z, Zd, z, zd = y[0], y[1], y[2], y[3]
     M, g = p.M, p.g

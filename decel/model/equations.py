@@ -49,11 +49,17 @@ N_STATE = 12  # length of the state vector [-]
 class Mode(NamedTuple):
     """Discrete state of one smooth segment.
 
-    contact : the container touches the ground (``0 <= Z <= L0``).
-    phase : shell phase, 1 (flattened) or 2 (buckled).
-    sZ : sign used for the container velocity in the sign terms, +1/-1, or 0 when the container
-        sticks (only in contact with ``Delta > 0``).
-    sz : the same for the payload's relative velocity; 0 when it sticks (``delta > 0``).
+    Attributes
+    ----------
+    contact : bool
+        The container touches the ground (``0 <= Z <= L0``) [-].
+    phase : int
+        Shell phase, 1 (flattened) or 2 (buckled) [-].
+    sZ : int
+        Sign used for the container velocity in the sign terms, +1/-1, or 0 when the
+        container sticks (only in contact with ``Delta > 0``) [-].
+    sz : int
+        The same for the payload's relative velocity; 0 when it sticks (``delta > 0``) [-].
     """
 
     contact: bool
@@ -63,7 +69,25 @@ class Mode(NamedTuple):
 
 
 class Forces(NamedTuple):
-    """Accelerations and friction forces at one state (SI)."""
+    """Accelerations and friction forces at one state (SI).
+
+    Attributes
+    ----------
+    Zdd : float
+        Container acceleration [m/s^2].
+    zdd : float
+        Payload acceleration relative to the container [m/s^2].
+    phi_Z : float
+        Coulomb force of the ground on the container [N]; while the container sticks, the
+        force that holds it.
+    phi_z : float
+        Coulomb force of the container on the payload [N]; while the payload sticks, the
+        force that holds it.
+    elastic : float
+        Elastic contact force on the container [N] (0 out of contact).
+    spring : float
+        Spring force ``f(z)`` on the payload [N] (0 without a payload).
+    """
 
     Zdd: float  # container acceleration [m/s^2]
     zdd: float  # payload acceleration relative to the container [m/s^2]
@@ -74,7 +98,23 @@ class Forces(NamedTuple):
 
 
 def contact_elastic(e: float, p: DropParams, phase: int) -> float:
-    """Elastic contact force [N] at deflection ``e`` [m] (>= 0) in shell ``phase`` 1 or 2."""
+    """Elastic contact force [N] at deflection ``e`` [m] (>= 0) in shell ``phase`` 1 or 2.
+
+    Parameters
+    ----------
+    e : float
+        Deflection ``L0 - Z`` [m], >= 0.
+    p : DropParams
+        The drop; ``a`` [N/m^(1/2)], ``K`` [N/m], ``b`` [N/m^2] and ``c`` [N] are read.
+    phase : int
+        Shell phase [-]: 1 gives ``a sqrt(e) + K e + b e^2``, any other value the phase II
+        force ``4 a sqrt(e) + K e + c``.
+
+    Returns
+    -------
+    float
+        Upward elastic force of the ground on the container [N].
+    """
     r = math.sqrt(e)
     if phase == 1:
         return p.a * r + p.K * e + p.b * e * e
@@ -91,10 +131,20 @@ def forces(y, p: DropParams, mode: Mode, variant: str) -> Forces:
 
     Parameters
     ----------
-    y : sequence, the state (only ``y[0:4]`` is read) [m, m/s, m, m/s].
-    p : the drop's parameters.
-    mode : the segment's :class:`Mode`.
-    variant : ``"paper"`` or ``"consistent"``.
+    y : sequence of float
+        The state (only ``y[0:4]`` is read) [m, m/s, m, m/s].
+    p : DropParams
+        The drop's parameters.
+    mode : Mode
+        The segment's :class:`Mode`.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+
+    Returns
+    -------
+    Forces
+        Accelerations [m/s^2], friction forces [N] (the holding force of a stuck degree of
+        freedom), elastic contact and spring forces [N].
 
     Examples
     --------
@@ -159,6 +209,26 @@ def rhs(t: float, y, p: DropParams, mode: Mode, variant: str) -> list[float]:
 
     Pure: depends only on its arguments. ``t`` [s] is unused (the model is autonomous) and kept
     for the ``solve_ivp`` signature, e.g. ``solve_ivp(rhs, span, y0, args=(p, mode, variant))``.
+
+    Parameters
+    ----------
+    t : float
+        Time [s] (unused).
+    y : sequence of float
+        The state, :data:`N_STATE` entries [m, m/s, m, m/s, J (seven entries), m^2/s].
+    p : DropParams
+        The drop's parameters.
+    mode : Mode
+        The segment's :class:`Mode`.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+
+    Returns
+    -------
+    list of float
+        ``dy/dt``, :data:`N_STATE` entries: ``Zd`` [m/s], ``Z''`` [m/s^2], ``zd`` [m/s],
+        ``z''`` [m/s^2], the powers of the six dissipation channels and of the coupling
+        [W], ``Zd zd`` [m^2/s^2].
     """
     Zd, zd = y[1], y[3]
     fr = forces(y, p, mode, variant)

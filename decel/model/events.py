@@ -23,7 +23,18 @@ __all__ = ["Switcher", "sign", "EventRow", "EVENT_TABLE", "EVENT_KINDS"]
 
 
 class EventRow(NamedTuple):
-    """One row of the event table: the event's name, its guard and the switch it makes."""
+    """One row of the event table: the event's name, its guard and the switch it makes.
+
+    Attributes
+    ----------
+    kind : str
+        The event's name, e.g. ``"touch"`` or ``"Z-turn"`` [-].
+    guard : str
+        The guard, positive while the segment is valid, and the modes that have it [-];
+        its value is a length [m], a velocity [m/s] or a force margin [N].
+    switch : str
+        What happens when the guard reaches zero [-].
+    """
 
     kind: str
     guard: str
@@ -48,16 +59,61 @@ EVENT_KINDS = tuple(row.kind for row in EVENT_TABLE)
 
 
 def sign(x: float) -> int:
+    """+1 for ``x > 0``, else -1 (zero counts as negative: the sign of a sliding direction).
+
+    Parameters
+    ----------
+    x : float
+        A velocity [m/s] or force [N]; any unit.
+
+    Returns
+    -------
+    int
+        +1 or -1 [-].
+    """
     return 1 if x > 0.0 else -1
 
 
 class Switcher:
-    """Guards of a mode and the decisions at its events (kept out of the pure model)."""
+    """Guards of a mode and the decisions at its events (kept out of the pure model).
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+    variant : str
+        ``"paper"`` or ``"consistent"`` (:mod:`decel.model.equations`) [-].
+
+    Attributes
+    ----------
+    p : DropParams
+        The drop.
+    variant : str
+        The model variant [-].
+    """
 
     def __init__(self, p: DropParams, variant: str):
         self.p, self.variant = p, variant
 
     def container_turn(self, y, mode: Mode) -> int:
+        """New ``sZ`` when the container's velocity reaches zero (``y[1] == 0``).
+
+        In contact with ``Delta > 0``: 0 (stick) if the force that holds it is at most
+        ``Delta``, else the direction the net force drives it. Otherwise the sign of its
+        acceleration (``-mode.sZ`` if that is exactly zero).
+
+        Parameters
+        ----------
+        y : sequence of float
+            The state at the turn [m, m/s, m, m/s, ...].
+        mode : Mode
+            The mode before the turn.
+
+        Returns
+        -------
+        int
+            +1, -1 or 0 (stuck) [-].
+        """
         p = self.p
         if mode.contact and p.Delta > 0.0:
             held = forces(y, p, mode._replace(sZ=0), self.variant).phi_Z
@@ -66,6 +122,24 @@ class Switcher:
         return sign(acc) if acc != 0.0 else -mode.sZ
 
     def payload_turn(self, y, mode: Mode) -> int:
+        """New ``sz`` when the payload's relative velocity reaches zero (``y[3] == 0``).
+
+        With ``delta > 0``: 0 (stick) if the force that holds it is at most ``delta``, else
+        the direction the net force drives it. Otherwise the sign of its relative
+        acceleration (``-mode.sz`` if that is exactly zero); always 1 without a payload.
+
+        Parameters
+        ----------
+        y : sequence of float
+            The state at the turn [m, m/s, m, m/s, ...].
+        mode : Mode
+            The mode before the turn.
+
+        Returns
+        -------
+        int
+            +1, -1 or 0 (stuck) [-].
+        """
         p = self.p
         if not p.payload:
             return 1
@@ -76,6 +150,20 @@ class Switcher:
         return sign(acc) if acc != 0.0 else -mode.sz
 
     def guards(self, mode: Mode):
+        """The guards of ``mode``, as listed in :data:`EVENT_TABLE`.
+
+        Parameters
+        ----------
+        mode : Mode
+            The current mode.
+
+        Returns
+        -------
+        list of (str, callable)
+            ``(kind, g)`` pairs; ``g(y)`` of a state ``y`` is positive while the segment is
+            valid, in [m] (``touch``, ``lift``, ``bottom``, ``phase``), [m/s] (``Z-turn``,
+            ``z-turn``) or [N] (``Z-release``, ``z-release``).
+        """
         p, var = self.p, self.variant
         out = []
         if mode.contact:
@@ -101,7 +189,23 @@ class Switcher:
 
     def switch(self, kind: str, y, mode: Mode) -> Mode | None:
         """The mode after event ``kind`` at state ``y`` (changed in place where a velocity is
-        set to zero at a turn); ``None`` for a terminal event (``"bottom"``)."""
+        set to zero at a turn); ``None`` for a terminal event (``"bottom"``).
+
+        Parameters
+        ----------
+        kind : str
+            The event that fired, one of :data:`EVENT_KINDS` [-].
+        y : list of float
+            The state at the event [m, m/s, m, m/s, ...]; ``y[1]`` (``Z-turn``) or
+            ``y[3]`` (``z-turn``) is set to 0.0 in place.
+        mode : Mode
+            The mode before the event.
+
+        Returns
+        -------
+        Mode or None
+            The mode after the event; None after ``"bottom"``.
+        """
         if kind == "touch":
             return Mode(True, 1, sign(y[1]), mode.sz)
         if kind == "lift":

@@ -73,6 +73,16 @@ def figure_params(figure: str) -> DropParams:
     printed): ``l0 = l1 = 0.09`` m, ``a = 6000`` N/m^(1/2), ``L0 = 0.15`` m, ``K = b = 0``,
     ``B = Ba = 0``. Sweep ``A``, ``alpha`` with :func:`eigenvalue_sweep`.
 
+    Parameters
+    ----------
+    figure : str
+        ``"A"``, ``"B"`` or ``"C"`` [-].
+
+    Returns
+    -------
+    DropParams
+        The figure's drop with ``A = alpha = 0`` [N s/m] (the other fields as above, SI).
+
     Examples
     --------
     >>> p = figure_params("B")
@@ -91,6 +101,20 @@ def equilibrium_state(params: DropParams, *, variant: str) -> tuple[float, float
     ``C(L0 - Z_eq) = (M + m) g`` by :func:`scipy.optimize.brentq`; ``f(z_eq) = m g`` by
     :func:`decel.springs.equilibrium`. ValueError if the load needs ``e >= L0`` or
     ``e >= e_c`` (no phase-I rest state).
+
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-] (checked; the rest state does not depend on it).
+
+    Returns
+    -------
+    Z_eq : float
+        Rest height of the container's centre of mass [m], ``L0 - e_eq``.
+    z_eq : float
+        Rest position of the payload relative to the container [m], < 0.
 
     Examples
     --------
@@ -120,6 +144,18 @@ def _contact_slope(e: float, p: DropParams, phase: int) -> float:
 def linear_stiffnesses(params: DropParams) -> tuple[float, float]:
     """``(kc, ks) = (C'(e_eq), -f'(z_eq))`` [N/m] at the rest state.
 
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``.
+
+    Returns
+    -------
+    kc : float
+        Linear contact stiffness ``dC/de`` at the rest deflection [N/m].
+    ks : float
+        Linear suspension stiffness ``-df/dz`` at ``z_eq`` [N/m].
+
     Examples
     --------
     >>> [round(x, 1) for x in linear_stiffnesses(DropParams())]   # kc = a^2 / (2 (M + m) g)
@@ -136,6 +172,30 @@ def linear_matrix(*, M: float, m: float, kc: float, ks: float, A: float, alpha: 
     """4x4 matrix [SI] of the linear model (see the module docstring) from its coefficients.
 
     ``M``, ``m`` [kg], ``kc``, ``ks`` [N/m], ``A``, ``alpha`` [N s/m].
+
+    Parameters
+    ----------
+    M : float
+        Container mass [kg], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    kc : float
+        Linear contact stiffness [N/m], > 0.
+    ks : float
+        Linear suspension stiffness [N/m], > 0.
+    A : float
+        Stokes damping of the contact [N s/m], >= 0.
+    alpha : float
+        Viscous damping of the payload [N s/m], >= 0.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(4, 4)`` matrix ``J`` of ``x' = J x``, ``x = (Z, Zd, z, zd)``; entry ``(i, j)`` in
+        [unit of ``x_i`` / (unit of ``x_j`` s)]: [-] for ``J[0, 1]``, ``J[2, 3]``; in rows 1
+        and 3, [1/s^2] in the position columns 0, 2 and [1/s] in the velocity columns 1, 3.
     """
     M, m = v.positive("M", M, "kg"), v.positive("m", m, "kg")
     kc, ks = v.positive("kc", kc, "N/m"), v.positive("ks", ks, "N/m")
@@ -158,6 +218,25 @@ def jacobian(params: DropParams, state, *, variant: str, mode: Mode) -> np.ndarr
     Exact for the smooth segment ``mode`` (Coulomb terms constant, quadratic drags with the
     mode's signs, stuck degrees of freedom frozen), at any ``state`` (length >= 4; in a
     contact mode ``0 <= Z < L0``, where ``a sqrt(e)`` has a finite slope).
+
+    Parameters
+    ----------
+    params : DropParams
+        The drop.
+    state : array_like
+        The state, at least 4 finite entries ``(Z, Zd, z, zd)`` [m, m/s, m, m/s]; further
+        entries are ignored.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+    mode : Mode
+        The smooth segment: contact, phase 1 or 2, signs in (-1, 0, 1) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(4, 4)`` matrix ``J`` of ``x' = J x``, ``x = (Z, Zd, z, zd)``; entry ``(i, j)`` in
+        [unit of ``x_i`` / (unit of ``x_j`` s)]: [-] for ``J[0, 1]``, ``J[2, 3]``; in rows 1
+        and 3, [1/s^2] in the position columns 0, 2 and [1/s] in the velocity columns 1, 3.
 
     Examples
     --------
@@ -209,6 +288,22 @@ def linearize(params: DropParams, *, variant: str) -> tuple[np.ndarray, np.ndarr
 
     Coulomb ``Delta``, ``delta`` dropped (see the module docstring).
 
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+
+    Returns
+    -------
+    A_matrix : numpy.ndarray
+        ``(4, 4)`` matrix ``J`` of ``x' = J x``, ``x = (Z, Zd, z, zd)``; entry ``(i, j)`` in
+        [unit of ``x_i`` / (unit of ``x_j`` s)]: [-] for ``J[0, 1]``, ``J[2, 3]``; in rows 1
+        and 3, [1/s^2] in the position columns 0, 2 and [1/s] in the velocity columns 1, 3.
+    x_eq : numpy.ndarray
+        The rest state ``(Z_eq, 0, z_eq, 0)`` [m, m/s, m, m/s].
+
     Examples
     --------
     >>> J, x = linearize(DropParams(), variant="paper")
@@ -231,6 +326,18 @@ def _sorted(w: np.ndarray) -> np.ndarray:
 def eigenvalues(params: DropParams, *, variant: str) -> np.ndarray:
     """The 4 eigenvalues [1/s] of :func:`linearize`, ascending by imaginary part (ties: real).
 
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        4 complex eigenvalues [1/s].
+
     Examples
     --------
     >>> w = eigenvalues(DropParams(A=0.0, alpha=0.0), variant="consistent")
@@ -250,6 +357,19 @@ def _poly_of(J: np.ndarray) -> np.ndarray:
 def char_poly(params: DropParams, *, variant: str) -> np.ndarray:
     """Coefficients (highest power first, monic, [1/s^n]) of ``det(lam I - J)``.
 
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        5 real coefficients; ``c[n]`` multiplies ``lam^(4 - n)`` and is in [1/s^n]
+        (``c[0] = 1``).
+
     Examples
     --------
     >>> c = char_poly(DropParams(A=0.0, alpha=0.0), variant="paper")
@@ -266,6 +386,29 @@ def char_poly_printed(*, k: float, eps: float, M: float, m: float, alpha: float,
     ``-k eps/M^2 + [lam (alpha + lam) + (m/M)(1 + m/M)(k/m)] (eps/M + A lam + lam^2)``;
     ``k``, ``eps`` [N/m], ``M``, ``m`` [kg], ``alpha``, ``A`` [1/s] (rates, as the dimensions
     require). ``corrected=True`` uses ``(1 + m/M)(k/m)``, the consistent model's term.
+
+    Parameters
+    ----------
+    k : float
+        Suspension stiffness [N/m], > 0.
+    eps : float
+        Contact stiffness [N/m], > 0.
+    M : float
+        Container mass [kg], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    alpha : float
+        Payload damping read as a rate [1/s], >= 0.
+    A : float
+        Contact damping read as a rate [1/s], >= 0.
+    corrected : bool, optional
+        Use the consistent model's stiffness term instead of the printed one [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        5 coefficients, highest power of ``lam`` first; ``c[n]`` is in [1/s^n] (``c[0] =
+        1``).
 
     Examples
     --------
@@ -287,6 +430,16 @@ def printed_arguments(params: DropParams) -> dict[str, float]:
     ``k = ks``, ``eps = kc``, ``A -> A/M``, ``alpha -> alpha (1/m + 1/M)``. With
     ``corrected=True`` the result equals :func:`char_poly` (consistent) for
     ``A = alpha = 0``; with damping it misses ``-(A alpha lam^2 + (A ks + alpha kc) lam)/M^2``.
+
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``.
+
+    Returns
+    -------
+    dict of str to float
+        ``"k"``, ``"eps"`` [N/m], ``"M"``, ``"m"`` [kg], ``"A"``, ``"alpha"`` [1/s].
     """
     p = _loaded(params)
     kc, ks = linear_stiffnesses(p)
@@ -306,6 +459,22 @@ def eigenvalue_sweep(params: DropParams, *, variant: str, alphas, As) -> np.ndar
     """Eigenvalues [1/s], shape ``(len(alphas), len(As), 4)``, over ``alpha`` x ``A`` [N s/m].
 
     The other parameters come from ``params``; each row sorted as in :func:`eigenvalues`.
+
+    Parameters
+    ----------
+    params : DropParams
+        The drop, with ``payload=True``; its ``A`` and ``alpha`` are replaced by the grid.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+    alphas : array_like
+        Payload damping values [N s/m], a non-empty 1-D array of finite values >= 0.
+    As : array_like
+        Stokes damping values [N s/m], a non-empty 1-D array of finite values >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex eigenvalues [1/s], shape ``(len(alphas), len(As), 4)``.
     """
     p = _loaded(params)
     v.choice("variant", variant, VARIANTS)
@@ -324,6 +493,28 @@ def printed_eigenvalue_sweep(*, k: float, eps: float, M: float, m: float, alphas
     """Roots [1/s] of :func:`char_poly_printed` over ``alphas`` x ``As`` (both read as given).
 
     Shape ``(len(alphas), len(As), 4)``, each row sorted as in :func:`eigenvalues`.
+
+    Parameters
+    ----------
+    k : float
+        Suspension stiffness [N/m], > 0.
+    eps : float
+        Contact stiffness [N/m], > 0.
+    M : float
+        Container mass [kg], > 0.
+    m : float
+        Payload mass [kg], > 0.
+    alphas : array_like
+        Payload damping rates [1/s], a non-empty 1-D array of finite values >= 0.
+    As : array_like
+        Contact damping rates [1/s], a non-empty 1-D array of finite values >= 0.
+    corrected : bool, optional
+        As in :func:`char_poly_printed` [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex roots [1/s], shape ``(len(alphas), len(As), 4)``.
     """
     alphas, As = _grid("alphas", alphas, "1/s"), _grid("As", As, "1/s")
     out = np.empty((alphas.size, As.size, 4), dtype=complex)

@@ -50,6 +50,23 @@ _H_DEFAULT = 2.0  # drop height behind the default impact speed [m]
 def impact_speed(H: float, g: float = G) -> float:
     """Impact speed [m/s] of a drag-free fall from height ``H`` [m]: ``sqrt(2 g H)``.
 
+    Parameters
+    ----------
+    H : float
+        Fall height [m], >= 0.
+    g : float, optional
+        Gravitational acceleration [m/s^2], > 0.
+
+    Returns
+    -------
+    float
+        Speed at the end of the fall [m/s], >= 0.
+
+    Raises
+    ------
+    ValueError
+        If ``H`` is negative or ``g`` is not positive (or either is not finite).
+
     Examples
     --------
     >>> round(impact_speed(2.0), 4)
@@ -64,35 +81,63 @@ def impact_speed(H: float, g: float = G) -> float:
 class DropParams:
     """One drop of the container with its suspended payload (SI units).
 
-    Container and contact
-        M : container mass [kg] (without the payload).
-        L0 : height of the container's centre of mass above its lowest point [m]; contact
-            acts while ``0 <= Z <= L0``, with deflection ``e = L0 - Z``.
-        a : Hertz coefficient of the shell (the figures' "epsilon") [N/m^(1/2)].
-        b : cubic-energy coefficient of phase I [N/m^2].
-        c : constant force of phase II [N].
-        e_c : critical deflection of the phase I -> II change [m]; ``inf`` for none.
-        K : linear contact stiffness [N/m]; not in the printed equations, used only to read
-            the fitted "K" of the concrete drop (zero by default).
-        A : Stokes damping during contact [N s/m].
-        B : Rayleigh (quadratic) damping during contact [kg/m].
-        Delta : Coulomb friction force during contact [N].
-        Ba : quadratic air drag ``rho C_D pi R^2 / 2`` [kg/m], always on.
-    Payload suspension
-        m : payload mass [kg].
-        k : stiffness of each of the four springs [N/m].
-        l0 : rest length of each spring [m].
-        l1 : length of each spring with the payload centred [m] (``l1 >= l0``).
-        alpha : viscous damping of the payload motion [N s/m].
-        delta : Coulomb friction of the payload motion [N].
-        payload : ``False`` for an empty container (payload and springs ignored).
-    Initial state
-        V0 : downward speed at t = 0 [m/s] (> 0).
-        gap : height of the container's lowest point above ground at t = 0 [m]; 0 starts at
-            impact.
-        payload_start : ``"equilibrium"`` (paper: z(0) = z_eq) or ``"unloaded"`` (z(0) = 0,
-            the state after a free fall).
-        g : gravitational acceleration [m/s^2].
+    Every field is a keyword-only argument of the constructor and a read-only attribute,
+    checked in ``__post_init__`` (ValueError naming the field and its unit). The fields
+    fall into three groups, listed below in this order: container and contact (``M`` to
+    ``Ba``), payload suspension (``m`` to ``payload``) and initial state (``V0`` to ``g``).
+    At least one of the contact stiffnesses ``a``, ``b``, ``K`` must be > 0.
+
+    Attributes
+    ----------
+    M : float
+        Container mass [kg] (without the payload), > 0.
+    L0 : float
+        Height of the container's centre of mass above its lowest point [m], > 0; contact
+        acts while ``0 <= Z <= L0``, with deflection ``e = L0 - Z``.
+    a : float
+        Hertz coefficient of the shell (the figures' "epsilon") [N/m^(1/2)], >= 0.
+    b : float
+        Cubic-energy coefficient of phase I [N/m^2], >= 0.
+    c : float
+        Constant force of phase II [N], >= 0.
+    e_c : float
+        Critical deflection of the phase I -> II change [m], > 0; ``inf`` for none.
+    K : float
+        Linear contact stiffness [N/m], >= 0; not in the printed equations, used only to
+        read the fitted "K" of the concrete drop (zero by default).
+    A : float
+        Stokes damping during contact [N s/m], >= 0.
+    B : float
+        Rayleigh (quadratic) damping during contact [kg/m], >= 0.
+    Delta : float
+        Coulomb friction force during contact [N], >= 0.
+    Ba : float
+        Quadratic air drag ``rho C_D pi R^2 / 2`` [kg/m], >= 0, always on.
+    m : float
+        Payload mass [kg], > 0.
+    k : float
+        Stiffness of each of the four springs [N/m], > 0.
+    l0 : float
+        Rest length of each spring [m], > 0.
+    l1 : float
+        Length of each spring with the payload centred [m], > 0 (``l1 >= l0`` with a
+        payload).
+    alpha : float
+        Viscous damping of the payload motion [N s/m], >= 0.
+    delta : float
+        Coulomb friction of the payload motion [N], >= 0.
+    payload : bool
+        ``False`` for an empty container (payload and springs ignored) [-].
+    V0 : float
+        Downward speed at t = 0 [m/s] (> 0); default the impact speed of a 2 m fall.
+    gap : float
+        Height of the container's lowest point above ground at t = 0 [m], >= 0; 0 starts at
+        impact.
+    payload_start : str
+        ``"equilibrium"`` (paper: z(0) = z_eq) or ``"unloaded"`` (z(0) = 0, the state after
+        a free fall) [-].
+    g : float
+        Gravitational acceleration [m/s^2], > 0.
 
     Examples
     --------
@@ -153,7 +198,23 @@ class DropParams:
             raise ValueError(f"payload = {self.payload!r}: must be True or False")
 
     def replace(self, **changes) -> DropParams:
-        """``dataclasses.replace`` with a clear error for an unknown field name."""
+        """``dataclasses.replace`` with a clear error for an unknown field name.
+
+        Parameters
+        ----------
+        **changes
+            New values of fields, by name, each in the unit of that field (:data:`UNITS`).
+
+        Returns
+        -------
+        DropParams
+            A new, checked parameter set; ``self`` is unchanged.
+
+        Raises
+        ------
+        ValueError
+            For an unknown field name, or a new value that fails the checks.
+        """
         known = {f.name for f in fields(self)}
         unknown = sorted(set(changes) - known)
         if unknown:

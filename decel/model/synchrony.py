@@ -29,7 +29,24 @@ Z_RESOLUTION = 1e-6  # smallest relative travel [m] between two counted turning 
 
 class SyncTracker:
     """Streaming form: feed samples ``(t, zd, S, z)`` in order; ``T`` and ``value`` appear at
-    the second turning point of ``zd`` (the batched sweep does the same per lane)."""
+    the second turning point of ``zd`` (the batched sweep does the same per lane).
+
+    Attributes
+    ----------
+    turns : int
+        Turning points of the payload counted so far [-] (at most 2).
+    T : float or None
+        Time of the second turning point [s]; None until it is reached.
+    value : float or None
+        The synchronism integral ``S`` at ``T`` [m^2/s]; None until ``T`` is reached.
+    prev_zd : float
+        Relative payload velocity of the previous sample [m/s].
+    t_a, zd_a, S_a : float
+        Time [s], relative velocity [m/s] and integral [m^2/s] of the previous sample.
+    z_ref : float or None
+        Payload position at the first sample or at the last counted turning point [m];
+        None before the first sample.
+    """
 
     def __init__(self) -> None:
         self.prev_zd = 0.0  # zd of the previous sample
@@ -40,6 +57,19 @@ class SyncTracker:
         self.value: float | None = None
 
     def feed(self, t: float, zd: float, S: float, z: float) -> None:
+        """Take the next sample; ignored once ``T`` is known.
+
+        Parameters
+        ----------
+        t : float
+            Time of the sample [s], not before the previous one.
+        zd : float
+            Payload velocity relative to the container [m/s].
+        S : float
+            The state entry ``S = int Z' z' dt`` [m^2/s].
+        z : float
+            Payload position relative to the container [m].
+        """
         if self.T is not None:
             return
         if self.z_ref is None:
@@ -59,6 +89,25 @@ class SyncTracker:
 def synchronism(t: Sequence[float], zd: Sequence[float], S: Sequence[float],
                 z: Sequence[float] | None = None) -> tuple[float | None, float | None]:
     """``(T, integral)`` [s, m^2/s] from sample arrays, or ``(None, None)`` if incomplete.
+
+    Parameters
+    ----------
+    t : sequence of float
+        Sample times [s], non-decreasing.
+    zd : sequence of float
+        Payload velocity relative to the container at ``t`` [m/s].
+    S : sequence of float
+        The state entry ``S = int Z' z' dt`` at ``t`` [m^2/s].
+    z : sequence of float, optional
+        Payload position relative to the container at ``t`` [m]; when omitted, ``zd`` is
+        integrated by the trapezoidal rule from ``z = 0``.
+
+    Returns
+    -------
+    T : float or None
+        Time of the payload's second turning point [s]; None if not reached.
+    integral : float or None
+        ``S`` at ``T`` [m^2/s]; None if not reached.
 
     Examples
     --------

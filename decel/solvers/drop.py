@@ -44,7 +44,17 @@ _SAMPLE_CAPACITY = 4096  # first size of the compiled path's sample buffers (gro
 
 @dataclass(frozen=True)
 class Segment:
-    """A smooth stretch of the motion: times [s] and the mode that held."""
+    """A smooth stretch of the motion: times [s] and the mode that held.
+
+    Attributes
+    ----------
+    t0 : float
+        Start time [s].
+    t1 : float
+        End time [s], ``>= t0`` (equal for a zero-length segment).
+    mode : Mode
+        The :class:`~decel.model.equations.Mode` that held.
+    """
 
     t0: float
     t1: float
@@ -53,7 +63,16 @@ class Segment:
 
 @dataclass(frozen=True)
 class Event:
-    """A mode switch at time ``t`` [s]; ``kind`` is one of the table in the module docstring."""
+    """A mode switch at time ``t`` [s]; ``kind`` is a row of the model's event table.
+
+    Attributes
+    ----------
+    t : float
+        Time of the event [s].
+    kind : str
+        The event, one of :data:`decel.model.events.EVENT_KINDS` (the rows of
+        :data:`decel.model.events.EVENT_TABLE`) [-].
+    """
 
     t: float
     kind: str
@@ -64,18 +83,58 @@ class DropResult:
     """Immutable result of :func:`simulate` (SI units).
 
     Arrays share one time axis ``t`` [s] (non-decreasing; a time repeats at each event, with
-    the accelerations before and after it). ``Z`` [m] container height, ``z`` [m] payload
-    position relative to the container, ``Zdot``, ``zdot`` [m/s], ``Zddot`` [m/s^2]
-    container acceleration, ``zddot`` [m/s^2] relative payload acceleration,
-    ``payload_acceleration`` = ``Zddot + zddot`` [m/s^2] absolute, ``contact_force`` [N]
-    elastic force of the ground, ``phase`` (0 airborne, 1 or 2 shell phase in contact),
-    ``energy``: mapping of named arrays [J] (see :mod:`decel.model.energy`).
-    ``peak_container_acceleration`` and ``peak_payload_acceleration`` [m/s^2]: the largest
-    ``|Zddot|`` and ``|Zddot + zddot|``, refined between the steps around the largest sample
-    (:func:`_refine_peak`), so they do not depend on where the steps fell.
-    ``synchronism`` [m^2/s]: the paper's ``int_0^T Z' z' dt`` over one payload oscillation,
-    ``synchronism_time`` [s] its ``T`` (:mod:`decel.model.synchrony`); None if the payload had not
-    completed an oscillation by ``t_end``.
+    the accelerations before and after it); all arrays are read-only.
+
+    Attributes
+    ----------
+    t : numpy.ndarray
+        Sample times [s].
+    Z : numpy.ndarray
+        Container height (of its centre of mass above ground) [m].
+    z : numpy.ndarray
+        Payload position relative to the container [m].
+    Zdot : numpy.ndarray
+        Container velocity [m/s].
+    zdot : numpy.ndarray
+        Payload velocity relative to the container [m/s].
+    Zddot : numpy.ndarray
+        Container acceleration [m/s^2].
+    zddot : numpy.ndarray
+        Relative payload acceleration [m/s^2].
+    payload_acceleration : numpy.ndarray
+        ``Zddot + zddot`` [m/s^2], absolute.
+    contact_force : numpy.ndarray
+        Elastic force of the ground [N].
+    phase : numpy.ndarray
+        0 airborne, 1 or 2 shell phase in contact [-] (int).
+    energy : mapping of str to numpy.ndarray
+        Named arrays [J] (see :mod:`decel.model.energy`, :func:`decel.model.energy.budget`).
+    segments : tuple of Segment
+        The smooth segments, in order.
+    events : tuple of Event
+        The mode switches, in order.
+    peak_container_acceleration : float
+        The largest ``|Zddot|`` [m/s^2], refined between the steps around the largest sample
+        (:func:`decel.solvers.peaks.refine_peak`), so it does not depend on where the steps
+        fell.
+    peak_payload_acceleration : float
+        The largest ``|Zddot + zddot|`` [m/s^2], refined in the same way.
+    synchronism : float or None
+        The paper's ``int_0^T Z' z' dt`` over one payload oscillation [m^2/s]
+        (:mod:`decel.model.synchrony`); None if the payload had not completed an oscillation
+        by ``t_end``.
+    synchronism_time : float or None
+        Its ``T`` [s]; None as for ``synchronism``.
+    params : DropParams
+        The drop simulated.
+    variant : str
+        ``"consistent"`` or ``"paper"`` [-].
+    status : str
+        ``"success"`` (a failed integration raises instead) [-].
+    nfev : int
+        Right-hand-side evaluations [-].
+    nsteps : int
+        Accepted steps [-].
     """
 
     t: np.ndarray
@@ -103,7 +162,19 @@ class DropResult:
 
 
 def initial_state(p: DropParams) -> list[float]:
-    """State vector at t = 0: ``Z = L0 + gap``, ``Zd = -V0``, ``z = z_eq`` or 0, ``zd = 0``."""
+    """State vector at t = 0: ``Z = L0 + gap``, ``Zd = -V0``, ``z = z_eq`` or 0, ``zd = 0``.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop; ``z = z_eq`` with a payload and ``payload_start="equilibrium"``, else 0.
+
+    Returns
+    -------
+    list of float
+        :data:`~decel.model.equations.N_STATE` entries [m, m/s, m, m/s, J (seven entries),
+        m^2/s]; the energy and synchronism integrals start at 0.
+    """
     z0 = 0.0
     if p.payload and p.payload_start == "equilibrium":
         z0 = equilibrium(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)

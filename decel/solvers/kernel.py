@@ -1,12 +1,12 @@
 """The event-driven drop, compiled: one algorithm for one drop and for many (numba).
 
-This is the algorithm of the readable reference :func:`decel.solvers.drop.simulate_reference`
-(segments between events, the Dormand-Prince 5(4) stepper of :mod:`decel.solvers.stepper`,
-the guards and switches of :mod:`decel.model.events`, stick/slip, the peak refinement of
-:mod:`decel.solvers.peaks`, the synchronism of :mod:`decel.model.synchrony`), written once
-on plain floats and arrays so that numba compiles it. The reference and this kernel take the
-same steps; ``tests/test_kernel.py`` holds them equal on every preset (events, peaks,
-budget) to 1e-9.
+This is the algorithm of the readable reference path (``engine="reference"`` of
+:func:`decel.solvers.drop.simulate`: segments between events, the Dormand-Prince 5(4)
+stepper of :mod:`decel.solvers.stepper`, the guards and switches of :mod:`decel.model.events`,
+stick/slip, the peak refinement of :mod:`decel.solvers.peaks`, the synchronism of
+:mod:`decel.model.synchrony`), written once on plain floats and arrays so that numba compiles
+it. The reference and this kernel take the same steps; ``tests/test_kernel.py`` holds them
+equal on every preset (events, peaks, budget) to 1e-9.
 
 Contract (shared with the reference through :mod:`decel.solvers.settings`):
 
@@ -110,7 +110,36 @@ def _sgn(x):
 
 @njit(cache=True)
 def forces(y, par, contact, phase, sZ, sz, paper):
-    """``(Zdd, zdd, phi_Z, phi_z, elastic, spring)`` of :func:`decel.model.equations.forces`."""
+    """``(Zdd, zdd, phi_Z, phi_z, elastic, spring)`` of :func:`decel.model.equations.forces`.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state (only ``y[0:4]`` is read) [m, m/s, m, m/s].
+    par : numpy.ndarray
+        The drop's parameters in the order of :data:`decel.solvers.settings.PARAM_FIELDS`
+        [SI unit of each field; the payload flag 1.0 or 0.0].
+    contact : bool
+        The container touches the ground (``0 <= Z <= L0``) [-].
+    phase : int
+        Shell phase, 1 (flattened) or 2 (buckled) [-].
+    sZ : int
+        Sign used for the container velocity in the sign terms, +1 or -1, or 0 when the
+        container sticks [-].
+    sz : int
+        The same for the payload's relative velocity [-].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+
+    Returns
+    -------
+    tuple of float
+        ``Zdd``, the container acceleration [m/s^2]; ``zdd``, the payload acceleration
+        relative to the container [m/s^2]; ``phi_Z``, the Coulomb force of the ground on the
+        container [N]; ``phi_z``, the Coulomb force of the container on the payload [N];
+        ``elastic``, the elastic contact force on the container [N]; ``spring``, the spring
+        force ``f(z)`` on the payload [N] (0 without a payload).
+    """
     Z, Zd, z, zd = y[0], y[1], y[2], y[3]
     M, g = par[I_M], par[I_g]
     F_Z = -M * g - par[I_Ba] * sZ * Zd * Zd
@@ -407,10 +436,61 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
              seg_mode, ev_t, ev_kind, series, counts):
     """Integrate one drop; the samples, segments, events and series go into the arrays given.
 
-    ``counts`` (int64[6]) receives: samples, segments, events, nfev, nsteps, failure index
-    of the time ``seg_t`` slot... see :func:`decel.solvers.drop.simulate` for the wrapper.
+    ``counts`` receives the numbers of samples, segments and events written, nfev and
+    nsteps; see :func:`decel.solvers.drop.simulate` for the wrapper.
     Returns ``(status, t_fail)``; status :class:`~decel.solvers.settings.Status`
     (``buffer_full``: an output array was too short; call again with larger ones).
+
+    Parameters
+    ----------
+    par : numpy.ndarray
+        The drop's parameters in the order of :data:`decel.solvers.settings.PARAM_FIELDS`
+        (:func:`decel.solvers.settings.param_array`) [SI unit of each field].
+    y0 : numpy.ndarray
+        Initial state, 12 entries (:func:`decel.solvers.drop.initial_state`)
+        [m, m/s, m, m/s, J (seven entries), m^2/s].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    t_end : float
+        Simulated time [s], > 0.
+    rtol : float
+        Relative tolerance [-].
+    atol : numpy.ndarray
+        Absolute tolerance of each of the 12 state components [unit of that component].
+    max_step : float
+        Largest step [s]; ``inf`` for no limit.
+    t_eval : numpy.ndarray
+        Increasing times [s] in ``[0, t_end]`` at which ``series`` is filled; may be empty.
+    ts : numpy.ndarray
+        Output, float64 of length ``cap_s``: the sample times [s] (a time repeats at each
+        event).
+    ys : numpy.ndarray
+        Output, float64 of shape ``(cap_s, 12)``: the state at each sample [state units].
+    seg_of : numpy.ndarray
+        Output, int64 of length ``cap_s``: the index of each sample's segment [-].
+    seg_t : numpy.ndarray
+        Output, float64 of shape ``(cap_g, 2)``: start and end time of each segment [s].
+    seg_mode : numpy.ndarray
+        Output, int64 of shape ``(cap_g, 4)``: each segment's mode, ``(contact (1 or 0),
+        phase, sZ, sz)`` [-].
+    ev_t : numpy.ndarray
+        Output, float64 of length ``cap_e``: the time of each event [s].
+    ev_kind : numpy.ndarray
+        Output, int64 of length ``cap_e``: the :class:`~decel.solvers.settings.EventKind`
+        code of each event [-].
+    series : numpy.ndarray
+        Output, float64 of shape ``(4, len(t_eval))``: ``Z`` [m], ``z`` [m], ``Z''``
+        [m/s^2] and ``Z'' + z''`` [m/s^2] at ``t_eval`` (dense output).
+    counts : numpy.ndarray
+        Output, int64 of length >= 5: samples, segments, events, nfev, nsteps [-].
+
+    Returns
+    -------
+    status : int
+        The :class:`~decel.solvers.settings.Status` code [-].
+    t_fail : float
+        Time at which the run stopped [s]: the end time on success, else where it failed
+        (for ``zeno``, the start of the last segment).
     """
     cap_s, cap_g, cap_e = ts.shape[0], seg_t.shape[0], ev_t.shape[0]
     n_eval = t_eval.shape[0]
@@ -604,7 +684,36 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
 @njit(cache=True)
 def sample_forces(par, paper, ys, seg_of, seg_mode, n):
     """``Z''``, ``z''`` [m/s^2], the elastic contact force [N] and the shell phase (0 in
-    flight) at the first ``n`` samples, each in the mode of its segment."""
+    flight) at the first ``n`` samples, each in the mode of its segment.
+
+    Parameters
+    ----------
+    par : numpy.ndarray
+        The drop's parameters in the order of :data:`decel.solvers.settings.PARAM_FIELDS`
+        [SI unit of each field].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    ys : numpy.ndarray
+        States, shape ``(>= n, 12)`` [state units] (``ys`` of :func:`run_drop`).
+    seg_of : numpy.ndarray
+        Segment index of each sample, int64 [-].
+    seg_mode : numpy.ndarray
+        Mode of each segment, int64 of shape ``(segments, 4)``: ``(contact, phase, sZ, sz)``
+        [-].
+    n : int
+        Number of samples to evaluate [-].
+
+    Returns
+    -------
+    Zdd : numpy.ndarray
+        Container acceleration ``Z''`` at each sample, length ``n`` [m/s^2].
+    zdd : numpy.ndarray
+        Payload acceleration relative to the container ``z''``, length ``n`` [m/s^2].
+    fc : numpy.ndarray
+        Elastic contact force of the ground, length ``n`` [N].
+    ph : numpy.ndarray
+        Shell phase, int64 of length ``n``: 0 airborne, 1 or 2 in contact [-].
+    """
     Zdd = np.empty(n)
     zdd = np.empty(n)
     fc = np.empty(n)
@@ -674,7 +783,37 @@ def _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, a, payload):
 
 @njit(cache=True)
 def refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc):
-    """Refined peaks ``(max |Z''|, max |Z'' + z''|)`` [m/s^2] of one drop's samples."""
+    """Refined peaks ``(max |Z''|, max |Z'' + z''|)`` [m/s^2] of one drop's samples.
+
+    Parameters
+    ----------
+    par : numpy.ndarray
+        The drop's parameters in the order of :data:`decel.solvers.settings.PARAM_FIELDS`
+        [SI unit of each field].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    ts : numpy.ndarray
+        Sample times [s] (``ts`` of :func:`run_drop`).
+    ys : numpy.ndarray
+        States at ``ts``, shape ``(>= n, 12)`` [state units].
+    seg_of : numpy.ndarray
+        Segment index of each sample, int64 [-].
+    seg_mode : numpy.ndarray
+        Mode of each segment, int64 of shape ``(segments, 4)``: ``(contact, phase, sZ, sz)``
+        [-].
+    n : int
+        Number of valid samples [-].
+    Zdd : numpy.ndarray
+        Container acceleration ``Z''`` at the samples [m/s^2] (:func:`sample_forces`).
+    acc : numpy.ndarray
+        Absolute payload acceleration ``Z'' + z''`` at the samples [m/s^2].
+
+    Returns
+    -------
+    tuple of float
+        The refined largest ``|Z''|`` and ``|Z'' + z''|`` [m/s^2]
+        (:func:`decel.solvers.peaks.refine_peak`).
+    """
     return (_refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, False),
             _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, acc, True))
 
@@ -709,7 +848,29 @@ def _total_energy(y, par, paper):
 @njit(cache=True)
 def sample_budget(par, paper, ys, n):
     """``(e0, closure)`` [J]: the initial total energy and the largest ``|residual|`` of the
-    budget over the first ``n`` samples."""
+    budget over the first ``n`` samples.
+
+    Parameters
+    ----------
+    par : numpy.ndarray
+        The drop's parameters in the order of :data:`decel.solvers.settings.PARAM_FIELDS`
+        [SI unit of each field].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    ys : numpy.ndarray
+        States, shape ``(>= n, 12)`` [state units]; the dissipated and coupling work are
+        read from entries 4..10 [J].
+    n : int
+        Number of valid samples [-], >= 1.
+
+    Returns
+    -------
+    e0 : float
+        Total mechanical energy at the first sample [J].
+    closure : float
+        Largest ``|total + dissipated - coupling_work - e0|`` over the samples [J]
+        (:func:`decel.model.energy.budget`).
+    """
     e0 = _total_energy(ys[0], par, paper)
     worst = 0.0
     for i in range(n):
@@ -721,7 +882,25 @@ def sample_budget(par, paper, ys, n):
 
 @njit(cache=True)
 def synchronism_of(ts, ys, n):
-    """``(T, value)`` of :class:`decel.model.synchrony.SyncTracker` (NaN if incomplete)."""
+    """``(T, value)`` of :class:`decel.model.synchrony.SyncTracker` (NaN if incomplete).
+
+    Parameters
+    ----------
+    ts : numpy.ndarray
+        Sample times [s].
+    ys : numpy.ndarray
+        States at ``ts``, shape ``(>= n, 12)`` [state units]; ``z`` [m], ``zd`` [m/s] and
+        ``S`` [m^2/s] are read.
+    n : int
+        Number of valid samples [-].
+
+    Returns
+    -------
+    T : float
+        Time of the payload's second turning point [s]; NaN if it was not reached.
+    value : float
+        The synchronism integral ``int_0^T Z' z' dt`` [m^2/s]; NaN if incomplete.
+    """
     prev = 0.0
     t_a = zd_a = S_a = 0.0
     z_ref = ys[0, 2]
@@ -775,7 +954,7 @@ def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, 
     out[5], out[6] = refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd[:n], acc[:n])
     out[7], out[8] = sample_budget(par, paper, ys, n)
     out[9], out[10] = synchronism_of(ts, ys, n)
-    lo = 0.0
+    lo = ys[0, 2]
     for i in range(n):
         lo = min(lo, ys[i, 2])
     out[11] = lo
@@ -791,6 +970,42 @@ def run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
     and ``|Z'' + z''|`` [m/s^2], ``e0`` and the budget closure [J], the synchronism ``T``
     [s] and value [m^2/s] and the lowest ``z`` [m]; ``yend`` (n, 12) the final states;
     ``series`` (n, 4, len(t_eval)) ``Z``, ``z``, ``Z''``, ``Z'' + z''`` at ``t_eval``.
+
+    Parameters
+    ----------
+    pars : numpy.ndarray
+        Parameter rows, shape ``(n, len(PARAM_FIELDS))``, in the order of
+        :data:`decel.solvers.settings.PARAM_FIELDS` [SI unit of each field].
+    y0s : numpy.ndarray
+        Initial states, shape ``(n, 12)`` [m, m/s, m, m/s, J (seven entries), m^2/s].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    t_end : float
+        Simulated time of every drop [s], > 0.
+    rtol : float
+        Relative tolerance [-].
+    atols : numpy.ndarray
+        Absolute tolerances, shape ``(n, 12)`` [unit of each state component].
+    max_step : float
+        Largest step [s]; ``inf`` for no limit.
+    t_eval : numpy.ndarray
+        Increasing times [s] in ``[0, t_end]`` at which the series are kept; may be empty.
+    cap : int
+        First length of each drop's sample buffers [-] (grown 4x until the drop fits).
+
+    Returns
+    -------
+    out : numpy.ndarray
+        Shape ``(n, N_OUT_SCALARS)``, per drop: status code [-], failure time [s] (the end
+        time on success), nfev [-], nsteps [-], events [-], peak ``|Z''|`` [m/s^2], peak
+        ``|Z'' + z''|`` [m/s^2], ``e0`` [J], closure [J], synchronism ``T`` [s] and value
+        [m^2/s] (NaN if incomplete), lowest ``z`` [m]; columns 5.. are NaN for a failed
+        drop.
+    yend : numpy.ndarray
+        Final states, shape ``(n, 12)`` [state units]; NaN for a failed drop.
+    series : numpy.ndarray
+        Shape ``(n, 4, len(t_eval))``: ``Z`` [m], ``z`` [m], ``Z''`` [m/s^2] and
+        ``Z'' + z''`` [m/s^2] at ``t_eval``; NaN after a failed drop's failure time.
     """
     n = pars.shape[0]
     out = np.empty((n, N_OUT_SCALARS))

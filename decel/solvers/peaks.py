@@ -13,20 +13,44 @@ import math
 import numpy as np
 
 from decel.model.equations import rhs
+from decel.solvers.settings import SETTINGS
 from decel.solvers.stepper import dp_step
 
 __all__ = ["refine_peak", "refine_window", "candidate_steps", "REFINE_SUBSTEPS"]
 
-REFINE_SUBSTEPS = 8  # fixed sub-steps per step of the peak refinement [-]
-PEAK_BAND = 1e-2  # steps whose end samples reach (1 - this) x the largest are refined [-]
-PEAK_STEPS = 8  # at most this many candidate steps are refined per lane [-]
+REFINE_SUBSTEPS = SETTINGS.refine_substeps  # fixed sub-steps per step of the refinement [-]
+PEAK_BAND = SETTINGS.peak_band  # refine steps whose ends reach (1 - this) x the largest [-]
+PEAK_STEPS = SETTINGS.peak_steps  # at most this many candidate steps are refined [-]
 
 
 def refine_window(p, variant, t0, y0, t1, mode, payload: bool) -> float:
     """Largest ``|Z''|`` (or ``|Z'' + z''|``) [m/s^2] over one step from ``(t0, y0)`` to
     ``t1`` in ``mode``: 8 fixed Dormand-Prince sub-steps and a parabola through the best
     sub-sample and its neighbours (``-inf`` for an empty step). The compiled twin is
-    ``decel.solvers.kernel._refine_window``."""
+    ``decel.solvers.kernel._refine_window``.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+    t0 : float
+        Start of the step [s].
+    y0 : sequence of float
+        State at ``t0`` [m, m/s, m, m/s, J (seven entries), m^2/s].
+    t1 : float
+        End of the step [s].
+    mode : Mode
+        The mode of the step's segment.
+    payload : bool
+        True for ``|Z'' + z''|``, False for ``|Z''|`` [-].
+
+    Returns
+    -------
+    float
+        The largest acceleration magnitude over the step [m/s^2]; ``-inf`` if ``t1 <= t0``.
+    """
     if t1 <= t0:
         return -math.inf
     h = (t1 - t0) / REFINE_SUBSTEPS
@@ -61,6 +85,30 @@ def refine_peak(p, variant, ts, seg_of, ys, segments, values, payload: bool) -> 
     integrated again in fine sub-steps (:func:`refine_window`), so the peak depends neither
     on where the steps fell nor on which side of an event it lies (``python -m decel.bench``
     reports the peaks against a run at rtol 1e-12). The batched sweep uses the same rule.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
+    ts : sequence of float
+        Sample times [s].
+    seg_of : sequence of int
+        Index into ``segments`` of each sample's segment [-].
+    ys : sequence of sequence of float
+        States at ``ts`` [m, m/s, m, m/s, J (seven entries), m^2/s].
+    segments : sequence of Segment
+        The segments (each with its ``mode``).
+    values : sequence of float
+        The sampled acceleration, ``Z''`` or ``Z'' + z''`` to match ``payload`` [m/s^2].
+    payload : bool
+        True for the payload's ``|Z'' + z''|``, False for the container's ``|Z''|`` [-].
+
+    Returns
+    -------
+    float
+        The refined peak, at least the largest ``|values|`` [m/s^2].
     """
     a = np.asarray(values, dtype=float)[None, :]
     lanes, ks, amax = candidate_steps(np.asarray(ts)[None, :], np.asarray(seg_of)[None, :], a,
@@ -80,7 +128,28 @@ def candidate_steps(t, seg, a, count):
     sample (an interior maximum above the samples lies in such a step: over one step at the
     tolerances used, ``|a|`` changes near its peak by far less than 1 %). At most the 8 best,
     by their larger end value (ties by order). Arrays have shape (lanes, samples); ``count``
-    is the number of valid samples per lane. Returns (lane, k) index arrays.
+    is the number of valid samples per lane. Returns (lane, k) index arrays and the
+    largest ``|a|`` per lane.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Sample times [s], shape (lanes, samples).
+    seg : numpy.ndarray
+        Segment index of each sample [-], shape (lanes, samples).
+    a : numpy.ndarray
+        Sampled values, shape (lanes, samples) [any unit; here m/s^2].
+    count : numpy.ndarray
+        Number of valid samples of each lane [-], shape (lanes,).
+
+    Returns
+    -------
+    lanes : numpy.ndarray
+        Lane of each candidate step [-].
+    ks : numpy.ndarray
+        Index ``k`` of each candidate step ``(k, k+1)`` [-], best first within a lane.
+    amax : numpy.ndarray
+        The largest ``|a|`` of each lane's valid samples, shape (lanes,) [unit of ``a``].
     """
     n, cap = a.shape
     k = np.arange(cap - 1)

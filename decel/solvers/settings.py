@@ -81,6 +81,27 @@ class EventKind(IntEnum):
     """The events of the model, numbered in the order of :data:`decel.model.events.EVENT_TABLE`.
 
     ``EventKind.Z_turn.label`` is the table's name (``"Z-turn"``).
+
+    Attributes
+    ----------
+    touch : int
+        0: the container reaches the ground, ``Z = L0`` [-].
+    lift : int
+        1: the container leaves the ground [-].
+    bottom : int
+        2: the deflection reached ``L0`` (terminal) [-].
+    phase : int
+        3: the deflection crosses ``e_c``, shell phase I <-> II [-].
+    Z_turn : int
+        4: the sliding container's velocity reaches zero [-].
+    Z_release : int
+        5: the stuck container's holding force reaches ``Delta`` [-].
+    z_turn : int
+        6: the sliding payload's relative velocity reaches zero [-].
+    z_release : int
+        7: the stuck payload's holding force reaches ``delta`` [-].
+    label : str
+        The event's name in the table [-].
     """
 
     touch = 0
@@ -99,7 +120,29 @@ class EventKind(IntEnum):
 
 
 class Status(IntEnum):
-    """How a drop ended: 0 is success, every other code is a failure with its message."""
+    """How a drop ended: 0 is success, every other code is a failure with its message.
+
+    Attributes
+    ----------
+    success : int
+        0: the drop reached ``t_end`` [-].
+    bottomed_out : int
+        1: the deflection reached ``L0`` [-].
+    zeno : int
+        2: events accumulate without time advancing [-].
+    too_many_segments : int
+        3: more than ``SETTINGS.max_segments`` smooth segments [-].
+    too_many_steps : int
+        4: more than ``SETTINGS.max_steps`` steps in one segment [-].
+    step_underflow : int
+        5: the step size underflows the time [-].
+    non_finite : int
+        6: non-finite state or derivative in a step [-].
+    buffer_full : int
+        7: an output buffer of the kernel was too small (internal; retried) [-].
+    message : str
+        What the code means, as a sentence [-].
+    """
 
     success = 0
     bottomed_out = 1

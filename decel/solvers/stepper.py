@@ -56,12 +56,34 @@ LAST_STEP_SLACK = 1e-6  # a step this close (relative) to the end is stretched t
 
 
 class SolverError(RuntimeError):
-    """The integration could not continue; the message says at which time and why."""
+    """The integration could not continue; the message says at which time and why.
+
+    Parameters
+    ----------
+    message : str
+        ``"t = <time> s: <reason>"``, the simulated time [s] at which it stopped and why.
+    """
 
 
 @dataclass(frozen=True)
 class SegmentResult:
-    """Output of one segment: accepted step points, end state and which guard fired."""
+    """Output of one segment: accepted step points, end state and which guard fired.
+
+    Attributes
+    ----------
+    ts : list of float
+        Accepted times [s], ``ts[0] = t0``; the last is ``t_end`` or the event time.
+    ys : list of list of float
+        States at ``ts`` [state units]; ``ys[-1]`` is the state at the segment's end.
+    fired : int or None
+        Index of the guard that ended the segment, None if ``t_end`` was reached [-].
+    h : float
+        Last step size tried [s] (a good first step for the next segment).
+    nfev : int
+        Right-hand-side evaluations [-].
+    nsteps : int
+        Accepted steps [-].
+    """
 
     ts: list[float]  # accepted times [s], ts[0] = t0
     ys: list[list[float]]  # states at ts
@@ -76,6 +98,30 @@ def dp_step(fun, t, y, f0, h):
 
     The stage sums are unrolled over ``zip`` (the readable form is
     ``y + h * sum_q A[s][q] K[q]``) because this loop is the integrator's hot path.
+
+    Parameters
+    ----------
+    fun : callable
+        Right-hand side ``fun(t, y)``, a list of floats [state units / s].
+    t : float
+        Time at the start of the step [s].
+    y : sequence of float
+        State at ``t`` [state units].
+    f0 : sequence of float
+        ``fun(t, y)`` [state units / s] (reused, not re-evaluated).
+    h : float
+        Step size [s].
+
+    Returns
+    -------
+    y_new : list of float
+        5th-order state at ``t + h`` [state units].
+    f_new : list of float
+        ``fun(t + h, y_new)`` [state units / s] (the first stage of the next step).
+    err : list of float
+        Estimate of the local error of ``y_new`` (5th minus 4th order) [state units].
+    K : tuple of list of float
+        The seven stage derivatives [state units / s], for :func:`dp_dense`.
     """
     (a10,), (a20, a21), (a30, a31, a32), (a40, a41, a42, a43), (
         a50, a51, a52, a53, a54) = DP_A[1:]
@@ -100,7 +146,24 @@ def dp_step(fun, t, y, f0, h):
 
 
 def dp_dense(y, K, h, s):
-    """Dense-output state at fraction ``s`` in [0, 1] of a step of size ``h`` from ``y``."""
+    """Dense-output state at fraction ``s`` in [0, 1] of a step of size ``h`` from ``y``.
+
+    Parameters
+    ----------
+    y : sequence of float
+        State at the start of the step [state units].
+    K : sequence of sequence of float
+        The seven stage derivatives of the step (:func:`dp_step`) [state units / s].
+    h : float
+        Step size [s].
+    s : float
+        Fraction of the step [-], in [0, 1].
+
+    Returns
+    -------
+    list of float
+        The 4th-order interpolated state at ``t + s h`` [state units].
+    """
     w0, _, w2, w3, w4, w5, w6 = (
         s * (P[0] + s * (P[1] + s * (P[2] + s * P[3]))) for P in DP_P
     )
@@ -126,18 +189,40 @@ def integrate_segment(
 
     Parameters
     ----------
-    fun : right-hand side, returns a list of floats.
-    t0, t_end : start and end times [s], ``t_end > t0``.
-    y0 : initial state.
-    rtol : relative tolerance [-]; atol : absolute tolerance per component (state units).
-    guards : functions of the state, positive while the segment is valid. A guard that is
-        not positive at ``t0`` is armed only once it has become positive.
-    h0 : first step [s]; chosen from the initial derivative when None.
-    max_step : largest step [s]; max_steps : limit on accepted steps.
+    fun : callable
+        Right-hand side ``fun(t, y)``, returns a list of floats [state units / s].
+    t0 : float
+        Start time [s].
+    y0 : sequence of float
+        Initial state [state units].
+    t_end : float
+        End time [s], ``t_end > t0``.
+    rtol : float
+        Relative tolerance [-].
+    atol : sequence of float
+        Absolute tolerance per component [state units].
+    guards : sequence of callable, optional
+        Functions of the state, positive while the segment is valid [any unit]. A guard
+        that is not positive at ``t0`` is armed only once it has become positive.
+    h0 : float, optional
+        First step [s]; chosen from the initial derivative when None.
+    max_step : float, optional
+        Largest step [s].
+    max_steps : int, optional
+        Limit on accepted steps [-].
 
     Returns
     -------
-    SegmentResult; the last entry of ``ys`` is the state at the segment's end.
+    SegmentResult
+        The last entry of ``ys`` is the state at the segment's end.
+
+    Raises
+    ------
+    ValueError
+        If ``fun`` or ``atol`` do not have the length of ``y0``.
+    SolverError
+        More than ``max_steps`` steps, a step size that underflows the time, or a
+        non-finite state or derivative.
 
     Examples
     --------

@@ -45,21 +45,53 @@ _SERIES = ("Z", "z", "Zddot", "payload_acceleration")
 @dataclass(frozen=True)
 class SweepResult:
     """Results of :func:`sweep`, each array shaped like the grid (``shape``).
-    axes : mapping field -> the values swept (grid axis order).
-    peak_container_acceleration, peak_payload_acceleration : largest ``|Z''|`` and
-        ``|Z'' + z''|`` [m/s^2] (as :class:`decel.solvers.drop.DropResult`).
-    synchronism, synchronism_time : the paper's ``int_0^T Z' z' dt`` [m^2/s] and ``T`` [s]
-        (:mod:`decel.model.synchrony`); ``synchronism_complete`` is False where the payload had
-        not completed an oscillation (the value there is NaN by that documented rule).
-    energy : mapping of arrays [J]: ``"initial"``, ``"final"``, ``"dissipated"`` and one
-        entry per dissipation channel at ``t_end``, ``"coupling_work"``, ``"closure"`` (the
-        largest ``|residual|`` of the budget over the run).
-    status : ``"success"`` or the reason a drop stopped, with its time (then its numbers are
-        NaN); status_code : the :class:`decel.solvers.settings.Status` code of each drop.
-    nsteps : accepted steps of each drop [-]; lowest_z : the lowest payload position
-        relative to the container centre over the run [m].
-    t_eval, series : with ``t_eval`` [s], arrays ``Z``, ``z``, ``Zddot``,
-        ``payload_acceleration`` of shape ``shape + (len(t_eval),)``.
+
+    All arrays are read-only; where a drop failed its numbers are NaN (see ``status``).
+
+    Attributes
+    ----------
+    axes : mapping of str to numpy.ndarray
+        Field -> the values swept (grid axis order) [unit of the field,
+        :data:`decel.model.params.UNITS`]; ``{"point": 0 .. n-1}`` [-] for
+        :func:`sweep_points`.
+    shape : tuple of int
+        The grid's shape [-].
+    peak_container_acceleration : numpy.ndarray
+        Largest ``|Z''|`` [m/s^2] (as :class:`decel.solvers.drop.DropResult`).
+    peak_payload_acceleration : numpy.ndarray
+        Largest ``|Z'' + z''|`` [m/s^2] (as :class:`decel.solvers.drop.DropResult`).
+    synchronism : numpy.ndarray
+        The paper's ``int_0^T Z' z' dt`` [m^2/s] (:mod:`decel.model.synchrony`); NaN where
+        the payload had not completed an oscillation (by that documented rule).
+    synchronism_time : numpy.ndarray
+        Its ``T`` [s]; NaN where incomplete.
+    synchronism_complete : numpy.ndarray
+        Bool [-]: False where the payload had not completed an oscillation.
+    energy : mapping of str to numpy.ndarray
+        Arrays [J]: ``"initial"``, ``"final"``, ``"dissipated"`` and one entry per
+        dissipation channel at ``t_end``, ``"coupling_work"``, ``"closure"`` (the largest
+        ``|residual|`` of the budget over the run).
+    status : numpy.ndarray
+        Object array of str [-]: ``"success"`` or the reason a drop stopped, with its time
+        (then its numbers are NaN).
+    status_code : numpy.ndarray
+        The :class:`decel.solvers.settings.Status` code of each drop [-] (int).
+    nsteps : numpy.ndarray
+        Accepted steps of each drop [-] (int).
+    lowest_z : numpy.ndarray
+        The lowest payload position relative to the container centre over the run [m]
+        (the minimum includes ``z = 0``, so it is never above 0).
+    t_eval : numpy.ndarray or None
+        The times [s] at which the series were kept; None without ``t_eval``.
+    series : mapping of str to numpy.ndarray, or None
+        With ``t_eval``, arrays ``"Z"`` [m], ``"z"`` [m], ``"Zddot"`` [m/s^2],
+        ``"payload_acceleration"`` [m/s^2] of shape ``shape + (len(t_eval),)``; else None.
+    base : DropParams
+        The base drop (for :func:`sweep_points`, the first point).
+    points : tuple of DropParams
+        The drop of every grid point, in C order of the grid.
+    variant : str
+        ``"consistent"`` or ``"paper"`` [-].
     """
     axes: MappingProxyType
     shape: tuple[int, ...]
@@ -80,7 +112,18 @@ class SweepResult:
     variant: str
 
     def params_at(self, *index: int) -> DropParams:
-        """The :class:`DropParams` of one grid point (its index along each axis)."""
+        """The :class:`DropParams` of one grid point (its index along each axis).
+
+        Parameters
+        ----------
+        *index : int
+            The point's index along each axis of the grid [-].
+
+        Returns
+        -------
+        DropParams
+            The drop run at that point.
+        """
         return self.points[int(np.ravel_multi_index(index, self.shape))]
 
 
@@ -132,16 +175,42 @@ def sweep(
     executor: Executor | None = None,
 ) -> SweepResult:
     """Run one drop per point of the grid ``over`` (fields of ``params`` -> values).
+
     Parameters
     ----------
-    params : the base drop; every grid point is ``params.replace(field=value, ...)``.
-    over : e.g. ``{"k": np.linspace(500, 3000, 200)}`` or several fields (Cartesian grid).
-    t_end : simulated time [s]; variant, rtol, atol : as :func:`decel.simulate`.
-    t_eval : times [s] in [0, t_end] at which to keep the series (optional).
-    workers : threads of the local compiled engine (default: numba's, all cores); with an
+    params : DropParams
+        The base drop; every grid point is ``params.replace(field=value, ...)``.
+    over : mapping of str to sequence of float
+        Numeric fields -> values, each in the unit of its field
+        (:data:`decel.model.params.UNITS`), e.g. ``{"k": np.linspace(500, 3000, 200)}``
+        [N/m] or several fields (Cartesian grid).
+    t_end : float
+        Simulated time [s], > 0.
+    variant : str, optional
+        ``"consistent"`` (default) or ``"paper"``, as :func:`decel.simulate` [-].
+    rtol : float, optional
+        Relative tolerance [-], in (0, 0.1), as :func:`decel.simulate`.
+    atol_scale : float, optional
+        Dimensionless scale of the absolute tolerance [-], as :func:`decel.simulate`;
+        default ``rtol``.
+    t_eval : sequence of float, optional
+        Strictly increasing times [s] in [0, t_end] at which to keep the series.
+    workers : int, optional
+        Threads of the local compiled engine [-] (default: numba's, all cores); with an
         ``executor``, the chunks are sized for this many workers.
-    executor : any ``concurrent.futures.Executor`` (a process pool, a Dask client's
+    executor : concurrent.futures.Executor, optional
+        Any ``concurrent.futures.Executor`` (a process pool, a Dask client's
         ``get_executor()``): the drops go to it in chunks of at most 2048; default local.
+
+    Returns
+    -------
+    SweepResult
+        The reduced results of every drop, arrays of the grid's shape.
+
+    Raises
+    ------
+    ValueError
+        Bad arguments (a failed drop does not raise: see ``SweepResult.status``).
 
     Examples
     --------
@@ -169,9 +238,39 @@ def sweep_points(
     executor: Executor | None = None,
 ) -> SweepResult:
     """Run one drop per entry of ``points`` (any DropParams, not a grid), all batched.
+
     The result has ``shape == (len(points),)`` and ``axes == {"point": 0 .. n-1}``;
     ``params_at(i)`` is ``points[i]``. Use it when the drops differ in several fields at
     once, e.g. the four panels of a figure in one call. Arguments as :func:`sweep`.
+
+    Parameters
+    ----------
+    points : sequence of DropParams
+        The drops, a non-empty sequence.
+    t_end : float
+        Simulated time [s], > 0.
+    variant : str, optional
+        ``"consistent"`` (default) or ``"paper"`` [-].
+    rtol : float, optional
+        Relative tolerance [-], in (0, 0.1).
+    atol_scale : float, optional
+        Dimensionless scale of the absolute tolerance [-]; default ``rtol``.
+    t_eval : sequence of float, optional
+        Strictly increasing times [s] in [0, t_end] at which to keep the series.
+    workers : int, optional
+        Threads of the local compiled engine, or the workers the chunks are sized for [-].
+    executor : concurrent.futures.Executor, optional
+        Runs the drops in chunks of at most 2048; default local.
+
+    Returns
+    -------
+    SweepResult
+        The reduced results, arrays of shape ``(len(points),)``.
+
+    Raises
+    ------
+    ValueError
+        Bad arguments (a failed drop does not raise: see ``SweepResult.status``).
 
     Examples
     --------
@@ -203,7 +302,8 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         if np.any(np.diff(te) <= 0.0):
             raise ValueError("t_eval [s]: must be strictly increasing")
     if workers is not None:
-        workers = int(v.positive("workers", workers, "-"))
+        if isinstance(workers, bool) or not isinstance(workers, (int, np.integer)) or workers < 1:
+            raise ValueError(f"workers = {workers!r}: must be a whole number >= 1")
     if executor is not None and not isinstance(executor, Executor):
         raise ValueError(f"executor = {executor!r}: must be a concurrent.futures.Executor")
     n = len(points)

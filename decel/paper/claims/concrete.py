@@ -270,7 +270,7 @@ def oscillations_until_rest(variant: str, *, min_amplitude: float = SWING_MIN) -
     """Full payload oscillations until the container rests: half the number of
     :func:`swings` of at least ``min_amplitude`` [m] (default :data:`SWING_MIN`).
 
-    :func:`decel.analysis.phases.payload_oscillations` counts every sign change of ``z'``, including
+    :func:`decel.analysis.phases.payload_oscillations` counts every reversal of ``z'``, including
     the nanometre twitches of a payload that is released and caught again by its Coulomb
     friction at each later touch-down; the travel threshold leaves those out.
 
