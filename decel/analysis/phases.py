@@ -28,7 +28,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillations", "REVERSAL_TOL",
+__all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillations", "reversals",
+           "REVERSAL_TOL",
            "wall_hit"]
 
 
@@ -196,11 +197,37 @@ def payload_oscillations(result) -> float:
         Number of sign changes of ``z'`` (:func:`crossings`, both directions) divided by 2
         [-]: a multiple of 0.5.
     """
-    zd = np.asarray(result.zdot, dtype=float)
+    return reversals(result.t, result.zdot).size / 2.0
+
+
+def reversals(t, zd) -> np.ndarray:
+    """Times [s] at which the relative velocity ``zd`` [m/s] reverses (both directions).
+
+    Samples with ``|zd|`` within :data:`REVERSAL_TOL` of the largest ``|zd|`` count as
+    stopped (the rounding a ``z-turn`` leaves), so a stop followed by motion in the same
+    direction is no reversal; each reversal is placed as in :func:`crossings`.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times [s], non-decreasing.
+    zd : array_like
+        Relative velocity at the samples [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Reversal times [s], increasing.
+
+    Examples
+    --------
+    >>> reversals([0.0, 1.0, 2.0, 3.0], [1.0, 3e-16, 0.0, 2.0]).size   # a stop, no reversal
+    0
+    """
+    zd = np.asarray(zd, dtype=float)
     tol = REVERSAL_TOL * float(np.max(np.abs(zd), initial=0.0))
-    signs = np.sign(np.where(np.abs(zd) <= tol, 0.0, zd))
-    moving = signs[signs != 0.0]  # a stop (z' = 0, or rounding around it) is not a reversal
-    return float(np.count_nonzero(moving[1:] != moving[:-1])) / 2.0
+    clean = np.where(np.abs(zd) <= tol, 0.0, zd)
+    return np.sort(np.concatenate([crossings(t, clean, +1), crossings(t, clean, -1)]))
 
 
 def wall_hit(result, *, clearance: float) -> float | None:

@@ -39,7 +39,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from decel.analysis.phases import bounces, crossings
+from decel.analysis.phases import bounces, reversals
 from decel.paper.ledger import Claim
 from decel.paper.presets import PresetMap
 from decel.solvers.drop import DropResult, simulate
@@ -324,8 +324,7 @@ def swings(result: DropResult, *, min_amplitude: float) -> int:
     if not min_amplitude >= 0.0:
         raise ValueError(f"min_amplitude [m] = {min_amplitude!r}: must be >= 0")
     t = result.t
-    turns = np.sort(np.concatenate([crossings(t, result.zdot, +1),
-                                    crossings(t, result.zdot, -1)]))
+    turns = reversals(t, result.zdot)
     if turns.size == 0:
         return 0
     z_at = np.interp(turns, t, result.z)
