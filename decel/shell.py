@@ -77,7 +77,9 @@ def thickness_parameter(*, h: float, R: float) -> float:
     Parameters
     ----------
     h : float
-        Shell thickness [m], > 0.
+        Shell thickness [m], in (0, R): a "shell" as thick as its radius is a solid ball. The
+        classical theory is a thin-shell approximation (accurate for h/R well below 0.1);
+        the shear theory extends it to moderately thick shells (h/R up to a few tenths).
     R : float
         Mid-surface radius of the shell [m], > 0.
 
@@ -86,6 +88,11 @@ def thickness_parameter(*, h: float, R: float) -> float:
     float
         Thickness parameter ``tau = h^2 / (12 R^2)`` [-].
 
+    Raises
+    ------
+    ValueError
+        If ``h`` or ``R`` is not positive, or ``h >= R``.
+
     Examples
     --------
     >>> round(thickness_parameter(h=4.78e-3, R=0.12), 8)
@@ -93,6 +100,9 @@ def thickness_parameter(*, h: float, R: float) -> float:
     """
     h = v.positive("h", h, "m")
     R = v.positive("R", R, "m")
+    if h >= R:
+        raise ValueError(f"h [m] = {h!r}: must be < R [m] = {R!r} (a shell thinner than its "
+                         "radius; h/R well below 0.1 for the classical theory)")
     return h * h / (12.0 * R * R)
 
 

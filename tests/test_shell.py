@@ -315,3 +315,10 @@ def test_bad_thickness():
         shell.dimensionless_roots(2, nu=0.3, thickness=0.0, theory="shear")
     with pytest.raises(ValueError, match=r"h \[m\] = 0\.0: must be > 0"):
         shell.mode_frequencies(2, **{**P, "h": 0.0})
+
+
+def test_a_shell_thicker_than_its_radius_is_refused():
+    with pytest.raises(ValueError, match=r"h \[m\] = 0.02: must be < R \[m\] = 0.01"):
+        shell.mode_frequencies(2, E=3e9, rho=1190.0, nu=0.35, R=0.01, h=0.02)
+    with pytest.raises(ValueError, match=r"h \[m\] = 0.01: must be < R"):
+        shell.thickness_parameter(h=0.01, R=0.01)

@@ -100,7 +100,7 @@ def plot_branches(*, a: float, b: float, c: float, e_c: float, e_max: float) -> 
     Parameters
     ----------
     a : float
-        Hertz coefficient of the shell, > 0 [N/m^(1/2)].
+        thin-shell coefficient of the ``sqrt(e)`` law, > 0 [N/m^(1/2)].
     b : float
         Cubic-energy coefficient of phase I, > 0 [N/m^2].
     c : float
@@ -262,7 +262,7 @@ def plot_period_amplitude(amplitudes: Sequence[float], *, a: float, b: float, c:
     """Period [ms] of the shell oscillator released from rest, against the amplitude [mm].
 
     The full oscillator (:func:`decel.exact.period`) and its two phase-I limits: the pure
-    Hertz term ``m Z'' = -a sqrt(Z)`` (period ~ Z0^(1/4)) and the pure cubic-energy term
+    thin-shell term ``m Z'' = -a sqrt(Z)`` (period ~ Z0^(1/4)) and the pure cubic-energy term
     ``m Z'' = -b Z^2`` (period ~ Z0^(-1/2)), both without a phase change.
 
     Parameters
@@ -270,7 +270,7 @@ def plot_period_amplitude(amplitudes: Sequence[float], *, a: float, b: float, c:
     amplitudes : sequence of float
         Release deflections ``Z0``, at least two, > 0, increasing [m]; log-spaced reads best.
     a : float
-        Hertz coefficient of the shell, > 0 [N/m^(1/2)].
+        thin-shell coefficient of the ``sqrt(e)`` law, > 0 [N/m^(1/2)].
     b : float
         Cubic-energy coefficient of phase I, > 0 [N/m^2].
     c : float

@@ -131,7 +131,7 @@ def exact_samples(A: float, *, a: float, b: float, c: float, e_c: float, m: floa
     A : float
         Release deflection (the amplitude) [m].
     a : float
-        Hertz coefficient of the shell [N/m^(1/2)].
+        thin-shell coefficient of the ``sqrt(e)`` law [N/m^(1/2)].
     b : float
         Cubic-energy coefficient of phase I [N/m^2].
     c : float
@@ -182,7 +182,7 @@ def oscillations(amplitudes: Sequence[float], *, a: float, b: float, c: float, e
     amplitudes : sequence of float
         Release deflections, at least one [m].
     a : float
-        Hertz coefficient of the shell [N/m^(1/2)].
+        thin-shell coefficient of the ``sqrt(e)`` law [N/m^(1/2)].
     b : float
         Cubic-energy coefficient of phase I [N/m^2].
     c : float
@@ -235,7 +235,7 @@ def smoothness(A: float, *, a: float, b: float, c: float, e_c: float, m: float,
     A : float
         Release deflection (the amplitude) [m].
     a : float
-        Hertz coefficient of the shell [N/m^(1/2)].
+        thin-shell coefficient of the ``sqrt(e)`` law [N/m^(1/2)].
     b : float
         Cubic-energy coefficient of phase I [N/m^2].
     c : float

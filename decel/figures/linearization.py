@@ -5,8 +5,8 @@
   ``0 ... FIGURE_A_MAX`` N s/m, for each payload damping of ``FIGURE_ALPHAS``;
 - :func:`plot_eigenvalues`: those paths in the complex plane, payload mode and container
   mode side by side;
-- :func:`plot_contact_stiffness`: the secant and tangent stiffness of the Hertz contact
-  against the deflection, with the rest state and the peak of an impact marked.
+- :func:`plot_contact_stiffness`: the secant and tangent stiffness of the thin-shell
+  ``sqrt(e)`` contact against the deflection, with the rest state and the peak of an impact marked.
 
 The four models are the two variants of :mod:`decel.model.equations` linearized about rest
 (:func:`decel.model.linearize.eigenvalue_sweep`) and the roots of the printed characteristic
@@ -203,5 +203,5 @@ def plot_contact_stiffness(params: DropParams, *, e_peak: float) -> Figure:
     label(ax, "deflection e", "stiffness", xunit="mm", yunit="N/m")
     ax.grid(alpha=0.3, which="both")
     ax.legend(fontsize=8)
-    ax.set_title("Hertz contact: stiff at rest, soft in an impact")
+    ax.set_title("thin-shell contact: stiff at rest, soft in an impact")
     return fig

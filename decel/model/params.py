@@ -5,7 +5,7 @@ in ``__post_init__`` so a bad value fails where it is made, naming the field and
 
 The defaults are the energy-balance example of the paper (Fig. "diffgeomfluid12"): a 1 kg
 container of contact height 0.15 m holding a 0.5 kg payload on four 1200 N/m springs
-(``l0 = l1 = 0.09`` m), Hertz coefficient ``a`` ("epsilon") 6000 N/m^(1/2), dropped at the
+(``l0 = l1 = 0.09`` m), thin-shell coefficient ``a`` ("epsilon") 6000 N/m^(1/2), dropped at the
 impact speed of a 2 m free fall.
 """
 
@@ -95,7 +95,8 @@ class DropParams:
         Height of the container's centre of mass above its lowest point [m], > 0; contact
         acts while ``0 <= Z <= L0``, with deflection ``e = L0 - Z``.
     a : float
-        Hertz coefficient of the shell (the figures' "epsilon") [N/m^(1/2)], >= 0.
+        Coefficient of the thin shell's ``sqrt(e)`` force law (the figures' "epsilon")
+        [N/m^(1/2)], >= 0. The paper calls it "Hertz"; Hertz contact goes as ``e^(3/2)``.
     b : float
         Cubic-energy coefficient of phase I [N/m^2], >= 0.
     c : float

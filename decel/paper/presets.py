@@ -6,8 +6,9 @@ reading, ``decel.presets.source(name)`` the figure or passage it comes from.
 
 Readings shared by all sets (the paper's symbols -> :class:`~decel.model.params.DropParams`):
 
-- "epsilon" [N/m^(1/2)] of the figures is the Hertz coefficient ``a`` of ``F_I``; when a
-  figure gives only epsilon, ``b = c = 0`` and there is no phase II (``e_c = inf``).
+- "epsilon" [N/m^(1/2)] of the figures is the thin-shell coefficient ``a`` of ``F_I`` (the
+  ``sqrt(e)`` law); when a figure gives only epsilon, ``b = c = 0`` and there is no phase II
+  (``e_c = inf``).
 - Air drag ``B_a`` needs a drag coefficient the paper never gives: ``Ba = 0`` everywhere
  .
 - The Rayleigh contact term ``B`` is never given a value: ``B = 0``.

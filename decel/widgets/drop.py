@@ -78,7 +78,7 @@ DROP_CONTROLS = (
     Control("k", "spring k", "N/m", 100.0, 10_000.0, 50.0, 1200.0),
     Control("l0", "rest length l0", "m", 0.03, 0.15, 0.005, 0.09),
     Control("l1", "centred length l1", "m", 0.03, 0.15, 0.005, 0.09),
-    Control("a", "Hertz a (\"epsilon\")", "N/m^(1/2)", 500.0, 20_000.0, 100.0, 6000.0),
+    Control("a", "shell a (\"epsilon\")", "N/m^(1/2)", 500.0, 20_000.0, 100.0, 6000.0),
     Control("K", "linear contact K", "N/m", 0.0, 100_000.0, 500.0, 0.0),
     Control("A", "contact Stokes A", "N s/m", 0.0, 200.0, 0.1, 80.2),
     Control("Delta", "contact Coulomb Delta", "N", 0.0, 500.0, 0.01, 1.13),
