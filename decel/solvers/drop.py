@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 from types import MappingProxyType
 
 import numpy as np
@@ -177,8 +178,14 @@ def initial_state(p: DropParams) -> list[float]:
     """
     z0 = 0.0
     if p.payload and p.payload_start == "equilibrium":
-        z0 = equilibrium(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)
+        z0 = _equilibrium(p.k, p.m, p.l0, p.l1, p.g)
     return [p.L0 + p.gap, -p.V0, z0, 0.0] + [0.0] * (N_STATE - 4)
+
+
+@lru_cache(maxsize=4096)
+def _equilibrium(k: float, m: float, l0: float, l1: float, g: float) -> float:
+    """:func:`decel.springs.equilibrium` [m], memoized: a design grid repeats its springs."""
+    return equilibrium(k=k, m=m, l0=l0, l1=l1, g=g)
 
 
 def simulate(

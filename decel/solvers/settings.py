@@ -22,7 +22,7 @@ from decel.model.params import UNITS, DropParams
 from decel.model.synchrony import Z_RESOLUTION
 
 __all__ = ["PARAM_FIELDS", "param_array", "EventKind", "Status", "Settings", "SETTINGS",
-           "tolerance_scale", "RTOL_DEFAULT", "RTOL_RANGE"]
+           "tolerance_scale", "tolerance_scales", "RTOL_DEFAULT", "RTOL_RANGE"]
 
 #: the numeric fields of DropParams in declaration order, then the payload flag (1.0 / 0.0)
 PARAM_FIELDS: tuple[str, ...] = tuple(
@@ -236,7 +236,30 @@ def tolerance_scale(p: DropParams) -> np.ndarray:
         ``V0`` [m/s], ``l1`` [m], ``V0`` [m/s], the impact energy ``(M + m) V0^2 / 2`` [J]
         for the seven energy entries and ``V0^2 sync_time`` [m^2/s].
     """
-    e_scale = 0.5 * (p.M + p.m) * p.V0**2
-    return np.array([p.L0, p.V0, p.l1, p.V0] + [e_scale] * 7
-                    + [p.V0 * p.V0 * SETTINGS.sync_time])
+    return tolerance_scales(p.M, p.m, p.L0, p.l1, p.V0)
+
+
+def tolerance_scales(M, m, L0, l1, V0) -> np.ndarray:
+    """:func:`tolerance_scale` for many drops at once: arrays of the fields [SI] in, one row
+    of 12 scales per drop out.
+
+    Parameters
+    ----------
+    M, m : array_like
+        Container and payload masses [kg].
+    L0, l1 : array_like
+        Contact height and spring length [m].
+    V0 : array_like
+        Impact speed [m/s].
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape ``(n, 12)`` (or ``(12,)`` for scalars) [state units].
+    """
+    M, m, L0, l1, V0 = np.broadcast_arrays(*(np.asarray(x, dtype=float)
+                                             for x in (M, m, L0, l1, V0)))
+    e_scale = 0.5 * (M + m) * V0**2
+    cols = [L0, V0, l1, V0] + [e_scale] * 7 + [V0 * V0 * SETTINGS.sync_time]
+    return np.stack(cols, axis=-1)
 

@@ -31,8 +31,7 @@ from decel.solvers.settings import (
     RTOL_DEFAULT,
     RTOL_RANGE,
     Status,
-    param_array,
-    tolerance_scale,
+    tolerance_scales,
 )
 
 __all__ = ["sweep", "sweep_points", "SweepResult"]
@@ -150,9 +149,10 @@ def _grid(params: DropParams, over: Mapping[str, Sequence[float]]):
 
 def _lane_inputs(points, atol_rel):
     """Per-lane parameter rows, initial states and absolute tolerances."""
-    pars = np.array([param_array(p) for p in points])
+    pars = np.array([[float(getattr(p, f)) for f in PARAM_FIELDS] for p in points])
     y0s = np.array([initial_state(p) for p in points])
-    atols = np.array([atol_rel * tolerance_scale(p) for p in points])
+    atols = atol_rel * tolerance_scales(*(pars[:, PARAM_FIELDS.index(f)]
+                                          for f in ("M", "m", "L0", "l1", "V0")))
     return pars, y0s, atols
 
 
