@@ -22,7 +22,7 @@ import numpy as np
 
 from decel import _validate as v
 from decel.model.energy import DISSIPATION_KEYS, budget
-from decel.model.equations import VARIANTS
+from decel.model.equations import N_STATE, VARIANTS
 from decel.model.params import UNITS, DropParams
 from decel.solvers import kernel
 from decel.solvers.drop import initial_state
@@ -31,13 +31,14 @@ from decel.solvers.settings import (
     RTOL_DEFAULT,
     RTOL_RANGE,
     Status,
+    param_array,
     tolerance_scales,
 )
 
-__all__ = ["sweep", "sweep_points", "SweepResult"]
+__all__ = ["sweep", "sweep_points", "SweepResult", "GridPoints"]
 
 _CHUNK = 2048  # most drops in one task of an executor [-]
-_SAMPLE_CAPACITY = 4096  # first size of a drop's sample buffers in the kernel (grown) [-]
+_SAMPLE_CAPACITY = 1024  # first size of a drop's sample buffers in the kernel (grown) [-]
 _SERIES = ("Z", "z", "Zddot", "payload_acceleration")
 
 
@@ -87,8 +88,9 @@ class SweepResult:
         ``"payload_acceleration"`` [m/s^2] of shape ``shape + (len(t_eval),)``; else None.
     base : DropParams
         The base drop (for :func:`sweep_points`, the first point).
-    points : tuple of DropParams
-        The drop of every grid point, in C order of the grid.
+    points : sequence of DropParams
+        The drop of every grid point, in C order of the grid (a :class:`GridPoints` for
+        :func:`sweep`, built on demand; a tuple for :func:`sweep_points`).
     variant : str
         ``"consistent"`` or ``"paper"`` [-].
     """
@@ -107,7 +109,7 @@ class SweepResult:
     t_eval: np.ndarray | None
     series: MappingProxyType | None
     base: DropParams
-    points: tuple[DropParams, ...]
+    points: Sequence[DropParams]
     variant: str
 
     def params_at(self, *index: int) -> DropParams:
@@ -142,15 +144,72 @@ def _grid(params: DropParams, over: Mapping[str, Sequence[float]]):
             raise ValueError(f"over[{name!r}] [{UNITS[name]}]: no values")
         axes[name] = arr
     shape = tuple(a.size for a in axes.values())
-    points = [params.replace(**dict(zip(axes, combo)))
-              for combo in itertools.product(*(a.tolist() for a in axes.values()))]
-    return axes, shape, points
+    for name, arr in axes.items():  # every value on its own (field, unit and value named)
+        for x in arr.tolist():
+            params.replace(**{name: x})
+    if len(set(axes) & _JOINTLY_CHECKED) > 1:  # checks that tie fields together: every point
+        for combo in itertools.product(*(a.tolist() for a in axes.values())):
+            params.replace(**dict(zip(axes, combo)))
+    return axes, shape, GridPoints(params, axes, shape)
+
+
+#: fields that DropParams checks together (l1 >= l0, the rattle space, a contact stiffness)
+_JOINTLY_CHECKED = frozenset({"l0", "l1", "L0", "h_wall", "payload_height", "a", "b", "K"})
+
+
+class GridPoints(Sequence):
+    """The drops of a grid, in C order, as a read-only sequence of :class:`DropParams`
+    built on demand (a design grid of 100,000 points needs no 100,000 objects).
+
+    Parameters
+    ----------
+    base : DropParams
+        The drop every point changes.
+    axes : mapping of str to numpy.ndarray
+        Field -> values [SI unit of the field], in grid-axis order.
+    shape : tuple of int
+        The grid's shape [-].
+    """
+
+    def __init__(self, base: DropParams, axes, shape):
+        self.base, self.axes, self.shape = base, dict(axes), tuple(shape)
+
+    def __len__(self) -> int:
+        return int(np.prod(self.shape))
+
+    def __getitem__(self, i):
+        if isinstance(i, slice):
+            return [self[j] for j in range(*i.indices(len(self)))]
+        idx = np.unravel_index(int(i) % len(self) if i < 0 else int(i), self.shape)
+        return self.base.replace(**{n: float(a[k]) for (n, a), k in zip(self.axes.items(),
+                                                                          idx)})
+
+    def param_rows(self) -> np.ndarray:
+        """The parameters of every point, one row per point in :data:`PARAM_FIELDS` order."""
+        rows = np.tile(param_array(self.base), (len(self), 1))
+        mesh = np.meshgrid(*self.axes.values(), indexing="ij")
+        for name, values in zip(self.axes, mesh):
+            rows[:, PARAM_FIELDS.index(name)] = values.ravel()
+        return rows
 
 
 def _lane_inputs(points, atol_rel):
     """Per-lane parameter rows, initial states and absolute tolerances."""
-    pars = np.array([[float(getattr(p, f)) for f in PARAM_FIELDS] for p in points])
-    y0s = np.array([initial_state(p) for p in points])
+    if isinstance(points, GridPoints):
+        pars = points.param_rows()
+        col = {name: pars[:, i] for i, name in enumerate(PARAM_FIELDS)}
+        y0s = np.zeros((len(points), N_STATE))
+        y0s[:, 0], y0s[:, 1] = col["L0"] + col["gap"], -col["V0"]
+        base = points.base
+        if base.payload and base.payload_start == "equilibrium":
+            springs = np.column_stack([col[n] for n in ("k", "m", "l0", "l1", "g")])
+            unique, inverse = np.unique(springs, axis=0, return_inverse=True)
+            y0s[:, 2] = np.array([initial_state(base.replace(
+                **dict(zip(("k", "m", "l0", "l1", "g"), row.tolist()))))[2]
+                for row in unique])[inverse.ravel()]
+    else:
+        pars = np.array([[float(getattr(p, f)) for f in PARAM_FIELDS] for p in points])
+        y0s = np.array([initial_state(p) for p in points])
     atols = atol_rel * tolerance_scales(*(pars[:, PARAM_FIELDS.index(f)]
                                           for f in ("M", "m", "L0", "l1", "V0")))
     return pars, y0s, atols
@@ -363,5 +422,6 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         axes=MappingProxyType({k: a.copy() for k, a in axes.items()}), shape=shape,
         energy=MappingProxyType(energy), t_eval=None if t_eval is None else te,
         series=None if series is None else MappingProxyType(series), base=base,
-        points=tuple(points), variant=variant, **result,
+        points=points if isinstance(points, GridPoints) else tuple(points), variant=variant,
+        **result,
     )
