@@ -15,6 +15,7 @@ axes are in ms, heights in mm, energies in J, accelerations in units of ``g``.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from html import escape
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -238,15 +239,22 @@ def plot_steps(result: DropResult) -> Figure:
 
 
 def event_table() -> str:
-    """The event table of :mod:`decel.model.events` as a Markdown table (for a page).
+    """The event table of :mod:`decel.model.events` as an HTML table (for a page).
 
     Returns
     -------
     str
-        A header and one row per entry of :data:`decel.model.events.EVENT_TABLE`: the event
-        kind, its guard and the switch it makes.
+        An HTML ``<table>``: one row per event with its guard and its switch [-].
+
+    Examples
+    --------
+    >>> event_table().count("<tr>")    # a header and eight events
+    9
     """
-    rows = ["| event | guard (positive while the segment is valid) | switch |",
-            "| --- | --- | --- |"]
-    rows += [f"| `{r.kind}` | `{r.guard}` | {r.switch} |" for r in EVENT_TABLE]
-    return "\n".join(rows)
+    cell = "<td>{}</td>"
+    rows = ["<tr><th>event</th><th>guard (positive while the segment is valid)</th>"
+            "<th>switch</th></tr>"]
+    rows += ["<tr>" + cell.format(f"<code>{escape(r.kind)}</code>")
+             + cell.format(f"<code>{escape(r.guard)}</code>") + cell.format(escape(r.switch))
+             + "</tr>" for r in EVENT_TABLE]
+    return "<table>" + "".join(rows) + "</table>"
