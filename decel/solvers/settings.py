@@ -232,11 +232,12 @@ def tolerance_scale(p: DropParams) -> np.ndarray:
     Returns
     -------
     numpy.ndarray
-        12 scales in the units of the state (:mod:`decel.model.equations`): ``L0`` [m],
+        14 scales in the units of the state (:mod:`decel.model.equations`): ``L0`` [m],
         ``V0`` [m/s], ``l1`` [m], ``V0`` [m/s], the impact energy ``(M + m) V0^2 / 2`` [J]
-        for the seven energy entries and ``V0^2 sync_time`` [m^2/s].
+        for the seven energy entries, ``V0^2 sync_time`` [m^2/s], and the impact energy for
+        the wall and release losses [J].
     """
     e_scale = 0.5 * (p.M + p.m) * p.V0**2
     return np.array([p.L0, p.V0, p.l1, p.V0] + [e_scale] * 7
-                    + [p.V0 * p.V0 * SETTINGS.sync_time])
+                    + [p.V0 * p.V0 * SETTINGS.sync_time] + [e_scale] * 2)
 
