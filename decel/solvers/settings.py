@@ -48,6 +48,10 @@ I_delta = _INDEX["delta"]
 I_V0 = _INDEX["V0"]
 I_gap = _INDEX["gap"]
 I_g = _INDEX["g"]
+I_h_wall = _INDEX["h_wall"]
+I_payload_height = _INDEX["payload_height"]
+I_k_wall = _INDEX["k_wall"]
+I_c_wall = _INDEX["c_wall"]
 I_payload = _INDEX["payload"]
 
 RTOL_DEFAULT = 1e-8  # default relative tolerance of simulate and sweep [-]
@@ -112,6 +116,10 @@ class EventKind(IntEnum):
     Z_release = 5
     z_turn = 6
     z_release = 7
+    release = 8
+    regrip = 9
+    wall = 10
+    wall_off = 11
 
     @property
     def label(self) -> str:
