@@ -17,12 +17,13 @@ from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
 from decel import contact, springs
-from decel.model.energy import DISSIPATION_KEYS
+from decel.model.energy import DISSIPATION_INDEX, DISSIPATION_KEYS
 from decel.model.equations import N_STATE, VARIANTS, forces, rhs
 from decel.model.params import UNITS, DropParams
 from decel.solvers.drop import DropResult, simulate
 
-NO_DISSIPATION = dict(A=0.0, B=0.0, Delta=0.0, Ba=0.0, alpha=0.0, delta=0.0)
+# c_wall = 0: the payload-wall penalty contact is then elastic (its k_wall d^2/2 is stored)
+NO_DISSIPATION = dict(A=0.0, B=0.0, Delta=0.0, Ba=0.0, alpha=0.0, delta=0.0, c_wall=0.0)
 
 
 def _kinetic0(p: DropParams) -> float:
@@ -304,10 +305,18 @@ def test_resting_container_sticks(payload):
 
 
 def test_fast_container_slides_back_at_turn():
-    """At the turn the holding force M g - C(e) far exceeds Delta: no stick, it rebounds."""
+    """At the turn the holding force M g - C(e) far exceeds Delta: no stick, it rebounds.
+
+    Rising, the ground pushes with ``a sqrt(e) - Delta``: it would pull below
+    ``e = (Delta / a)^2``, so the container leaves the ground there (``release``) and
+    then clears ``Z = L0`` (``lift``); the paper's equations instead pull until ``e = 0``."""
     p = DropParams(payload=False, A=0.0, Delta=1.13)
     r = simulate(p, t_end=0.03, rtol=1e-9)
-    assert [e.kind for e in r.events][:2] == ["Z-turn", "lift"]
+    assert [e.kind for e in r.events][:3] == ["Z-turn", "release", "lift"]
+    k, _ = _event_index(r, r.events[1].t)
+    assert p.L0 - r.Z[k] == pytest.approx((p.Delta / p.a) ** 2, rel=1e-6)
+    assert [e.kind for e in simulate(p, t_end=0.03, rtol=1e-9, variant="paper").events][:2] \
+        == ["Z-turn", "lift"]
     i, _ = _event_index(r, r.events[0].t)
     e = p.L0 - r.Z[i]
     assert abs(p.M * p.g - p.a * math.sqrt(e)) > p.Delta
@@ -365,7 +374,7 @@ def test_matches_solve_ivp_segment_by_segment(variant):
     scale = np.array([p.L0, p.V0, p.l1, p.V0])
     mine = np.array([r.Z[-1], r.Zdot[-1], r.z[-1], r.zdot[-1]])
     np.testing.assert_allclose(mine / scale, y[:4] / scale, rtol=0, atol=1e-7)
-    resid = r.energy["dissipated"][-1] - np.sum(y[4:10])
+    resid = r.energy["dissipated"][-1] - sum(y[i] for i in DISSIPATION_INDEX.values())
     assert abs(resid) < 1e-7 * _kinetic0(p)
     assert abs(r.energy["coupling_work"][-1] - y[10]) < 1e-7 * _kinetic0(p)
 
@@ -376,7 +385,7 @@ def test_matches_solve_ivp_segment_by_segment(variant):
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_tiny_payload_equals_empty_container(variant):
     base = DropParams(payload_start="equilibrium")
-    r0 = simulate(base.replace(payload=False), t_end=0.05, rtol=1e-10)
+    r0 = simulate(base.replace(payload=False), t_end=0.05, variant=variant, rtol=1e-10)
     r1 = simulate(base.replace(m=1e-9), t_end=0.05, variant=variant, rtol=1e-10)
     assert [e.kind for e in r1.events if e.kind[0] != "z"] == [e.kind for e in r0.events]
     for e0, e1 in zip(r0.events, [e for e in r1.events if e.kind[0] != "z"], strict=True):

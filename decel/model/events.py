@@ -18,7 +18,7 @@ from typing import NamedTuple
 from decel.model.equations import Mode, forces, wall_penetration
 from decel.model.params import DropParams
 
-__all__ = ["Switcher", "sign", "EventRow", "EVENT_TABLE", "EVENT_KINDS"]
+__all__ = ["Switcher", "sign", "EventRow", "EVENT_TABLE", "EVENT_KINDS", "LIFT_DEFLECTION"]
 
 
 
@@ -61,6 +61,9 @@ EVENT_TABLE: tuple[EventRow, ...] = (
              "the payload strikes the wall (penalty contact on)"),
     EventRow("wall-off", "d (payload against a wall)", "the payload leaves the wall"),
 )
+#: a ``release`` found within this fraction of L0 of zero deflection is the plain ``lift`` it
+#: coincides with (both guards vanish at e = 0 when the ground's damping vanishes) [-]
+LIFT_DEFLECTION = 1e-12
 #: the event kinds, in the order of :data:`EVENT_TABLE`
 EVENT_KINDS = tuple(row.kind for row in EVENT_TABLE)
 
@@ -246,6 +249,8 @@ class Switcher:
         if kind == "lift":
             return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
         if kind == "release":
+            if self.p.L0 - y[0] <= LIFT_DEFLECTION * self.p.L0:  # at e = 0: a plain lift
+                return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
             return mode._replace(grip=False, sZ=sign(y[1]))
         if kind == "regrip":
             return mode._replace(grip=True, sZ=sign(y[1]))

@@ -286,6 +286,7 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
         seg = integrate_segment(
             lambda tt, yy, mode=mode: rhs(tt, yy, p, mode, variant), t, y, t_end, rtol=rtol,
             atol=atol_v, guards=[g for _, g in named], h0=h, max_step=max_step,
+            n_err=SETTINGS.error_components,
         )
         nfev += seg.nfev
         nsteps += seg.nsteps
@@ -301,7 +302,10 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
             break
         kind = named[seg.fired][0]
         y = list(seg.ys[-1])
-        mode = sw.switch(kind, y, mode)
+        new = sw.switch(kind, y, mode)
+        if kind == "release" and new is not None and not new.contact:
+            kind = "lift"  # a release at zero deflection is the lift it coincides with
+        mode = new
         if mode is None:
             raise SolverError(f"t = {t_new:.9g} s: {Status.bottomed_out.message}")
         events.append(Event(t_new, kind, _strike_speed(p, y, mode) if kind == "wall" else None))

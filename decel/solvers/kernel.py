@@ -28,6 +28,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from decel.model.events import LIFT_DEFLECTION
 from decel.solvers.settings import (
     I_A,
     I_B,
@@ -95,6 +96,8 @@ _ZRES = SETTINGS.z_resolution
 _ROOT_ITERS = SETTINGS.root_iterations
 _ROOT_XTOL = SETTINGS.root_xtol
 _TOUCH_TIME = SETTINGS.touch_time
+_NERR = SETTINGS.error_components
+_LIFT_DEFLECTION = LIFT_DEFLECTION
 _ROOT_RTOL = 4.0 * np.finfo(float).eps
 _A = np.zeros((7, 6))
 for _i, _row in enumerate(DP_A):
@@ -430,10 +433,10 @@ def _payload_turn(y, par, contact, phase, sZ, sz, paper, grip, wall):
 @njit(cache=True)
 def _error_norm(err, atol, rtol, y, ynew):
     acc = 0.0
-    for j in range(_N):
+    for j in range(_NERR):
         sc = atol[j] + rtol * max(abs(y[j]), abs(ynew[j]))
         acc += (err[j] / sc) ** 2
-    return math.sqrt(acc / _N)
+    return math.sqrt(acc / _NERR)
 
 
 @njit(cache=True)
@@ -584,12 +587,12 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
         seg_nfev = 1
         if h < 0.0:
             d0 = d1 = 0.0
-            for j in range(_N):
+            for j in range(_NERR):
                 sc = atol[j] + rtol * abs(y[j])
                 d0 += (y[j] / sc) ** 2
                 d1 += (f[j] / sc) ** 2
-            d0 = math.sqrt(d0 / _N)
-            d1 = math.sqrt(d1 / _N)
+            d0 = math.sqrt(d0 / _NERR)
+            d1 = math.sqrt(d1 / _NERR)
             h = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
             h = min(h, t_end - t)
         h = min(h, max_step, t_end - t)
@@ -728,7 +731,11 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
         elif fired == _zREL:
             sz = -_sgn(forces(y, par, contact, phase, sZ, sz, paper, grip, wall)[3])
         elif fired == _RELEASE:
-            grip, sZ = False, _sgn(y[1])
+            if par[I_L0] - y[0] <= _LIFT_DEFLECTION * par[I_L0]:  # at e = 0: a plain lift
+                contact, phase, sZ, grip = False, 1, _sgn(y[1]), True
+                ev_kind[n_e - 1] = _LIFT
+            else:
+                grip, sZ = False, _sgn(y[1])
         elif fired == _REGRIP:
             grip, sZ = True, _sgn(y[1])
         elif fired == _WALL:

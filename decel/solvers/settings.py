@@ -210,6 +210,11 @@ class Settings:
         Iteration limit of the event location (Brent's method) [-].
     root_xtol : float
         Bracket width at which an event's step fraction is accepted [-].
+    error_components : int
+        State components in the step-size control: the motion, the first six loss
+        channels, the coupling work and the synchronism integral (12); the wall and
+        release losses are quadratures that ride on the steps (CVODES' ``errconQ`` off),
+        so adding them left every step of the other drops unchanged [-].
     """
 
     touch_time: float = 0.1
@@ -223,6 +228,7 @@ class Settings:
     z_resolution: float = Z_RESOLUTION
     root_iterations: int = 100
     root_xtol: float = 1e-15
+    error_components: int = 12
 
 
 #: the settings in force
