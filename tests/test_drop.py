@@ -16,6 +16,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
 
+import decel
 from decel import contact, springs
 from decel.model.energy import DISSIPATION_INDEX, DISSIPATION_KEYS
 from decel.model.equations import N_STATE, VARIANTS, forces, rhs
@@ -374,7 +375,9 @@ def test_matches_solve_ivp_segment_by_segment(variant):
     scale = np.array([p.L0, p.V0, p.l1, p.V0])
     mine = np.array([r.Z[-1], r.Zdot[-1], r.z[-1], r.zdot[-1]])
     np.testing.assert_allclose(mine / scale, y[:4] / scale, rtol=0, atol=1e-7)
-    resid = r.energy["dissipated"][-1] - sum(y[i] for i in DISSIPATION_INDEX.values())
+    # D_release is not integrated but filled in from the states (release_losses)
+    integrated = [i for k, i in DISSIPATION_INDEX.items() if k != "release"]
+    resid = (r.energy["dissipated"][-1] - r.energy["release"][-1]) - sum(y[i] for i in integrated)
     assert abs(resid) < 1e-7 * _kinetic0(p)
     assert abs(r.energy["coupling_work"][-1] - y[10]) < 1e-7 * _kinetic0(p)
 
@@ -524,3 +527,61 @@ def _re(unit: str) -> str:
     import re
 
     return re.escape(unit)
+
+
+# ----------------------------------------------------------------------------- admissibility
+
+ADMISSIBLE = sorted(decel.presets)
+
+
+@pytest.mark.parametrize("name", ADMISSIBLE)
+def test_consistent_ground_never_pulls_and_payload_stays_inside(name):
+    """Consistent variant, every preset: the ground pushes or is absent (N >= 0 up to the
+    event location's rounding), the payload never passes the walls by more than the penalty
+    law's small penetration, and the budget still closes."""
+    p = decel.presets[name]
+    try:
+        r = simulate(p, t_end=0.3)
+    except decel.SolverError as exc:  # a container that bottoms out: said, not hidden
+        assert "deflection reached L0" in str(exc)
+        return
+    scale = max(float(np.max(r.ground_force)), 1.0)
+    assert np.min(r.ground_force) >= -1e-9 * scale
+    assert np.all(r.ground_force[r.phase == 0] == 0.0)
+    e0 = r.energy["total"][0]
+    assert np.max(np.abs(r.energy["residual"])) < 1e-5 * e0
+    if p.payload:
+        c = p.clearance
+        e = np.clip(p.L0 - r.Z, 0.0, None)
+        # the penetration the penalty allows: the payload's momentum against k_wall
+        d_max = p.V0 * math.sqrt(p.m / p.k_wall) * 1.5
+        assert np.all(r.z <= c + d_max) and np.all(e - c - r.z <= d_max)
+        strikes = [ev for ev in r.events if ev.kind == "wall"]
+        assert all(ev.speed is not None and ev.speed > 0.0 for ev in strikes)
+
+
+def test_the_damped_contour_drop_lifts_off():
+    r = simulate(decel.presets["contour-eps6000-H1-damped"], t_end=0.3)
+    kinds = [e.kind for e in r.events]
+    assert "release" in kinds and "lift" in kinds
+    assert np.any(r.Z > r.params.L0)  # in flight after the release
+
+
+def test_the_paper_variant_pulls_as_printed():
+    """The printed equations keep contact until Z = L0: the ground pulls (N < 0)."""
+    r = simulate(decel.presets["contour-eps6000-H1-damped"], t_end=0.3, variant="paper")
+    assert np.min(r.ground_force) < -1.0
+    assert "release" not in [e.kind for e in r.events]
+
+
+def test_wall_strike_is_a_penalty_impact():
+    """An undamped wall (c_wall = 0) is elastic: the payload leaves it as fast as it came."""
+    p = decel.presets["energy-balance"].replace(c_wall=0.0, alpha=0.0, delta=0.0)
+    r = simulate(p, t_end=0.05, rtol=1e-10)
+    on = [e for e in r.events if e.kind == "wall"][0]
+    off = [e for e in r.events if e.kind == "wall-off" and e.t > on.t][0]
+    assert r.energy["wall_damping"][-1] == 0.0
+    i, _ = _event_index(r, off.t)
+    assert np.max(r.wall_force) > 0.0
+    # strike duration of a stiff spring: about pi sqrt(m / k_wall) (the springs are soft)
+    assert off.t - on.t == pytest.approx(math.pi * math.sqrt(p.m / p.k_wall), rel=0.2)

@@ -23,7 +23,8 @@ import numpy as np
 
 from decel.model.params import DropParams
 
-__all__ = ["DISSIPATION_KEYS", "DISSIPATION_INDEX", "shell_energy", "wall_energy", "budget"]
+__all__ = ["DISSIPATION_KEYS", "DISSIPATION_INDEX", "shell_energy", "wall_energy",
+           "release_losses", "budget"]
 
 #: the dissipation channels and the state entry that integrates each
 DISSIPATION_INDEX = {
@@ -101,6 +102,46 @@ def wall_energy(Z, z, p) -> np.ndarray:
     e = np.clip(p.L0 - Z, 0.0, None)
     d = np.maximum(np.maximum(e - p.clearance - z, z - p.clearance), 0.0)
     return np.where(p.payload, 0.5 * p.k_wall * d * d, 0.0)
+
+
+def release_losses(Z, released, segment, p) -> np.ndarray:
+    """The shell energy lost off the ground, ``D_release`` [J] at every sample, exactly.
+
+    While the container is off the ground inside its contact range (``released``), the
+    massless shell follows it without force, so the energy it gives up is lost: over each
+    such segment ``D_release`` grows by ``U(e at its start) - U(e)``, with ``U`` the shell
+    energy of the geometric deflection (:func:`shell_energy`). Computed from the samples
+    rather than integrated: its integrand ``C(e) Z'`` has a ``sqrt`` kink where ``e`` reaches 0.
+
+    Parameters
+    ----------
+    Z : array_like
+        Container height at the samples [m], in time order.
+    released : array_like of bool
+        The sample lies in an off-the-ground segment [-].
+    segment : array_like of int
+        Segment index of each sample [-].
+    p : DropParams
+        The drop.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``D_release`` [J] at every sample (non-decreasing).
+    """
+    U = shell_energy(Z, p)
+    out = np.zeros(U.shape)
+    base, start, current = 0.0, 0.0, -1
+    for i in range(U.size):
+        if released[i]:
+            if segment[i] != current:
+                current, start = segment[i], U[i]
+            out[i] = base + start - U[i]
+        else:
+            if current >= 0:
+                base, current = out[i - 1], -1
+            out[i] = base
+    return out
 
 
 def budget(y: np.ndarray, p: DropParams, variant: str, e0=None) -> dict[str, np.ndarray]:

@@ -339,13 +339,11 @@ def rhs(t: float, y, p: DropParams, mode: Mode, variant: str) -> list[float]:
     fr = forces(y, p, mode, variant)
     contact = mode.contact and (mode.grip or variant == "paper")
     aZ = abs(Zd)
-    wall_power = release_power = 0.0
+    wall_power = 0.0
     if variant == "consistent":
         if mode.wall != 0 and p.payload:
             db, db_dot, dt, dt_dot = wall_penetration(y, p, mode.contact)
             wall_power = fr.wall_damping * (db_dot if mode.wall < 0 else dt_dot)
-        if mode.contact and not mode.grip:
-            release_power = contact_elastic(max(p.L0 - y[0], 0.0), p, mode.phase) * Zd
     return [
         Zd,
         fr.Zdd,
@@ -360,5 +358,5 @@ def rhs(t: float, y, p: DropParams, mode: Mode, variant: str) -> list[float]:
         -fr.spring * Zd if variant == "paper" else 0.0,
         Zd * zd,
         wall_power,
-        release_power,
+        0.0,  # D_release: filled in exactly after the run (decel.model.energy.release_losses)
     ]

@@ -16,7 +16,7 @@ from types import MappingProxyType
 import numpy as np
 
 from decel import _validate as v
-from decel.model.energy import budget
+from decel.model.energy import budget, release_losses
 from decel.model.equations import N_STATE, VARIANTS, Mode, forces, rhs, wall_penetration
 from decel.model.events import Switcher
 from decel.model.params import DropParams
@@ -317,6 +317,10 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
 
 def _assemble(p, variant, ts, ys, seg_of, segments, events, nfev, nsteps) -> DropResult:
     Y = np.array(ys, dtype=float).T
+    released = np.array([segments[k].mode.contact and not segments[k].mode.grip
+                         for k in seg_of], dtype=bool)
+    if released.any():
+        Y[13] = release_losses(Y[0], released, np.asarray(seg_of), p)
     n = Y.shape[1]
     Zdd, zdd, fc, ph, gf, wf = (np.empty(n) for _ in range(6))
     for i in range(n):
@@ -373,6 +377,7 @@ def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) 
         raise SolverError(f"t = {t_fail:.9g} s: {Status(status).message}")
     n, n_g, n_e, nfev, nsteps = (int(c) for c in counts)
     ts, ys, seg_of = ts[:n], ys[:n], seg_of[:n]
+    kernel.fill_release(par, ys, seg_of, seg_mode, n)
     Zdd, zdd, fc, ph, gf, wf = kernel.sample_forces(par, paper, ys, seg_of, seg_mode, n)
     acc = Zdd + zdd
     peak_Z, peak_z = kernel.refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc)

@@ -72,6 +72,7 @@ from decel.solvers.stepper import (
 )
 
 __all__ = ["run_drop", "run_many", "sample_forces", "refine_peaks", "sample_budget",
+           "fill_release",
            "synchronism_of", "forces", "N_OUT_SCALARS"]
 
 _N = 14  # state length [-] (decel.model.equations.N_STATE)
@@ -242,14 +243,6 @@ def _rhs(y, par, contact, phase, sZ, sz, paper, grip, wall, out):
         if wall != 0 and payload:
             pen = _penetrations(y, par, contact)
             out[12] = fr[8] * (pen[1] if wall < 0 else pen[3])
-        if contact and not grip:
-            e = max(par[I_L0] - y[0], 0.0)
-            r = math.sqrt(e)
-            if phase == 1:
-                el = par[I_a] * r + par[I_K] * e + par[I_b] * e * e
-            else:
-                el = 4.0 * par[I_a] * r + par[I_K] * e + par[I_c]
-            out[13] = el * Zd
 
 
 # ----------------------------------------------------------------------------- the stepper
@@ -898,6 +891,38 @@ def refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc):
 
 
 @njit(cache=True)
+def _shell_energy(Z, par):
+    """Shell energy [J] of the geometric deflection at height ``Z`` [m]
+    (:func:`decel.model.energy.shell_energy`)."""
+    e = max(par[I_L0] - Z, 0.0)
+    a, K, b, c, e_c = par[I_a], par[I_K], par[I_b], par[I_c], par[I_e_c]
+    u1 = 2.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + b / 3.0 * e**3
+    if math.isfinite(e_c) and e > e_c:
+        u1c = 2.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + b / 3.0 * e_c**3
+        u2c = 8.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + c * e_c
+        return 8.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + c * e + u1c - u2c
+    return u1
+
+
+@njit(cache=True)
+def fill_release(par, ys, seg_of, seg_mode, n):
+    """Write ``D_release`` [J] into ``ys[:n, 13]`` from the samples
+    (:func:`decel.model.energy.release_losses`)."""
+    base, start, current = 0.0, 0.0, -1
+    for i in range(n):
+        md = seg_mode[seg_of[i]]
+        if md[0] == 1 and md[4] == 0:
+            U = _shell_energy(ys[i, 0], par)
+            if seg_of[i] != current:
+                current, start = seg_of[i], U
+            ys[i, 13] = base + start - U
+        else:
+            if current >= 0:
+                base, current = ys[i - 1, 13], -1
+            ys[i, 13] = base
+
+
+@njit(cache=True)
 def _total_energy(y, par, paper):
     """Kinetic + gravity + springs + shell energy [J] (:func:`decel.model.energy.budget`)."""
     Z, Zd, z, zd = y[0], y[1], y[2], y[3]
@@ -1036,6 +1061,7 @@ def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, 
                 series[:, i] = math.nan
         yend[:] = math.nan
         return
+    fill_release(par, ys, seg_of, seg_mode, n)
     Zdd, zdd, fc, ph, gf, wf = sample_forces(par, paper, ys, seg_of, seg_mode, n)
     acc = Zdd + zdd
     out[5], out[6] = refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd[:n], acc[:n])
