@@ -585,3 +585,18 @@ def test_wall_strike_is_a_penalty_impact():
     assert np.max(r.wall_force) > 0.0
     # strike duration of a stiff spring: about pi sqrt(m / k_wall) (the springs are soft)
     assert off.t - on.t == pytest.approx(math.pi * math.sqrt(p.m / p.k_wall), rel=0.2)
+
+
+@pytest.mark.parametrize("engine", ["compiled", "reference"])
+def test_budget_closes_across_consecutive_off_ground_segments(engine):
+    """On grass at 10 m/s the container leaves the ground and the payload strikes the wall
+    while it is off: two off-the-ground segments in a row, one release loss (both engines)."""
+    from decel.paper import grounds as gr
+
+    p = gr.on_ground(gr.default_base(), gr.ground("grass")).replace(V0=10.0)
+    r = simulate(p, t_end=0.1, engine=engine, rtol=gr.RTOL)
+    kinds = [e.kind for e in r.events]
+    i = kinds.index("release")
+    assert kinds[i + 1] == "wall"  # the wall strike splits the off-the-ground stretch
+    assert np.max(np.abs(r.energy["residual"])) < 1e-5 * r.energy["total"][0]
+    assert np.all(np.diff(r.energy["release"]) >= 0.0)

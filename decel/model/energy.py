@@ -135,6 +135,8 @@ def release_losses(Z, released, segment, p) -> np.ndarray:
     for i in range(U.size):
         if released[i]:
             if segment[i] != current:
+                if current >= 0:  # straight from one off-the-ground segment into the next
+                    base = out[i - 1]
                 current, start = segment[i], U[i]
             out[i] = base + start - U[i]
         else:

@@ -914,6 +914,8 @@ def fill_release(par, ys, seg_of, seg_mode, n):
         if md[0] == 1 and md[4] == 0:
             U = _shell_energy(ys[i, 0], par)
             if seg_of[i] != current:
+                if current >= 0:  # straight from one off-the-ground segment into the next
+                    base = ys[i - 1, 13]
                 current, start = seg_of[i], U
             ys[i, 13] = base + start - U
         else:
