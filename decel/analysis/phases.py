@@ -29,8 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["Phase", "crossings", "impact_phases", "bounces", "payload_oscillations", "reversals",
-           "REVERSAL_TOL",
-           "wall_hit"]
+           "largest_penetration", "REVERSAL_TOL", "wall_hit"]
 
 
 @dataclass(frozen=True)
@@ -264,3 +263,32 @@ def wall_hit(result, *, clearance: float) -> float | None:
     z0, z1 = abs(result.z[i - 1]), abs(result.z[i])
     frac = (clearance - z0) / (z1 - z0) if z1 != z0 else 1.0
     return float(result.t[i - 1] + (result.t[i] - result.t[i - 1]) * frac)
+
+
+def largest_penetration(result) -> float:
+    """The payload's largest penetration into the container wall over the run [m].
+
+    ``d = max(e - c - z, z - c)`` with the rattle space ``c`` (:attr:`DropParams.clearance`)
+    and the geometric deflection ``e`` (the inner bottom is flattened on the ground in
+    contact), as in :func:`decel.model.equations.wall_penetration`: negative while the
+    payload stays clear of the walls (by that margin), positive when it strikes (the
+    penalty law's small penetration in the consistent variant; in the paper variant, which
+    has no stop, how far it passes through).
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop with a payload; its ``Z``, ``z`` [m] and ``params`` are read.
+
+    Returns
+    -------
+    float
+        The largest ``d`` [m].
+    """
+    p = result.params
+    if not p.payload:
+        raise ValueError("result: the drop has no payload, no wall to strike")
+    c = p.clearance
+    e = np.clip(p.L0 - np.asarray(result.Z, dtype=float), 0.0, None)
+    z = np.asarray(result.z, dtype=float)
+    return float(np.max(np.maximum(e - c - z, z - c)))

@@ -27,13 +27,14 @@ import numpy as np
 from scipy.optimize import brentq
 
 from decel import _validate as v
+from decel.analysis.phases import largest_penetration
 from decel.exercises.base import Exercise
-from decel.figures.concrete import rattle_space
 from decel.paper.claims.concrete import complete_run
 from decel.paper.presets import PresetMap
 from decel.solvers.drop import simulate
 
-__all__ = ["EXERCISES", "stiffness_for_peak", "largest_excursion", "wall_safe_stiffness",
+__all__ = ["EXERCISES", "stiffness_for_peak", "largest_excursion", "largest_penetration_at",
+           "wall_safe_stiffness",
            "payload_share"]
 
 _PRINTED_PEAK = 600.0  # printed peak container acceleration [g]
@@ -89,11 +90,31 @@ def largest_excursion(k: float, *, t_end: float = _EX2_SPAN) -> float:
     return float(np.max(np.abs(r.z)))
 
 
+def largest_penetration_at(k: float, *, t_end: float = _EX2_SPAN) -> float:
+    """:func:`decel.analysis.phases.largest_penetration` [m] of the fitted drop (consistent
+    variant) with per-spring stiffness ``k`` [N/m]: negative while the payload stays clear.
+
+    Parameters
+    ----------
+    k : float
+        Stiffness of each of the four springs, > 0 [N/m].
+    t_end : float, optional
+        Simulated time, default 0.3 [s].
+
+    Returns
+    -------
+    float
+        The largest penetration into the wall [m] (negative: the margin left).
+    """
+    k = v.positive("k", k, "N/m")
+    return largest_penetration(simulate(PresetMap()["concrete-2m"].replace(k=k), t_end=t_end))
+
+
 @cache
 def wall_safe_stiffness() -> float:
-    """Smallest ``k`` [N/m] with :func:`largest_excursion` equal to the clearance of
-    :func:`decel.figures.concrete.rattle_space` (root in ln k, between the fitted k and
-    1e6 N/m).
+    """Smallest ``k`` [N/m] at which the payload just stops striking the wall: the root of
+    :func:`largest_penetration_at` in ln k, between the fitted k and 1e6 N/m (the model's
+    rattle space, :attr:`decel.DropParams.clearance`).
 
     Returns
     -------
@@ -101,10 +122,9 @@ def wall_safe_stiffness() -> float:
         The stiffness of each of the four springs [N/m] (computed once, then cached).
     """
     p = PresetMap()["concrete-2m"]
-    _, clearance = rattle_space(p)
 
     def gap(lnk: float) -> float:
-        return largest_excursion(math.exp(lnk)) - clearance
+        return largest_penetration_at(math.exp(lnk))
 
     return math.exp(brentq(gap, math.log(p.k), math.log(_K_HI), xtol=_K_XTOL))
 
