@@ -292,3 +292,30 @@ def largest_penetration(result) -> float:
     e = np.clip(p.L0 - np.asarray(result.Z, dtype=float), 0.0, None)
     z = np.asarray(result.z, dtype=float)
     return float(np.max(np.maximum(e - c - z, z - c)))
+
+
+def first_strike(result) -> float | None:
+    """Time [s] of the payload's first strike on the container wall, or None.
+
+    In the consistent variant a strike is an event of the drop (``"wall"``, the model's own
+    rattle space :attr:`DropParams.clearance` with the flattened bottom in contact); the paper
+    variant has no stop, and there the first sample where the penetration of
+    :func:`largest_penetration` would become positive is reported instead.
+
+    Parameters
+    ----------
+    result : DropResult
+        A computed drop with a payload.
+
+    Returns
+    -------
+    float or None
+        The time of the first strike [s]; None if the payload stays clear.
+    """
+    if result.variant == "consistent":
+        return next((e.t for e in result.events if e.kind == "wall"), None)
+    p = result.params
+    e = np.clip(p.L0 - np.asarray(result.Z, dtype=float), 0.0, None)
+    z = np.asarray(result.z, dtype=float)
+    over = np.flatnonzero(np.maximum(e - p.clearance - z, z - p.clearance) >= 0.0)
+    return None if over.size == 0 else float(result.t[over[0]])

@@ -34,10 +34,11 @@ from decel.paper.presets import PresetMap
 from decel.solvers.drop import simulate
 
 __all__ = ["EXERCISES", "stiffness_for_peak", "largest_excursion", "largest_penetration_at",
-           "wall_safe_stiffness",
+           "wall_safe_stiffness", "EX2_PAYLOAD_HEIGHT",
            "payload_share"]
 
 _PRINTED_PEAK = 600.0  # printed peak container acceleration [g]
+EX2_PAYLOAD_HEIGHT = 0.05  # the smaller payload of exercise 2 [m]
 _EX2_SPAN = 0.3  # simulated span of exercise 2 [s]
 _K_HI = 1e6  # upper end of the stiffness search [N/m]
 _K_XTOL = 1e-5  # tolerance of the search in ln k [-]
@@ -90,7 +91,8 @@ def largest_excursion(k: float, *, t_end: float = _EX2_SPAN) -> float:
     return float(np.max(np.abs(r.z)))
 
 
-def largest_penetration_at(k: float, *, t_end: float = _EX2_SPAN) -> float:
+def largest_penetration_at(k: float, *, t_end: float = _EX2_SPAN,
+                           payload_height: float = EX2_PAYLOAD_HEIGHT) -> float:
     """:func:`decel.analysis.phases.largest_penetration` [m] of the fitted drop (consistent
     variant) with per-spring stiffness ``k`` [N/m]: negative while the payload stays clear.
 
@@ -100,6 +102,8 @@ def largest_penetration_at(k: float, *, t_end: float = _EX2_SPAN) -> float:
         Stiffness of each of the four springs, > 0 [N/m].
     t_end : float, optional
         Simulated time, default 0.3 [s].
+    payload_height : float, optional
+        Height of the payload [m]; default :data:`EX2_PAYLOAD_HEIGHT` (0.05 m).
 
     Returns
     -------
@@ -107,14 +111,16 @@ def largest_penetration_at(k: float, *, t_end: float = _EX2_SPAN) -> float:
         The largest penetration into the wall [m] (negative: the margin left).
     """
     k = v.positive("k", k, "N/m")
-    return largest_penetration(simulate(PresetMap()["concrete-2m"].replace(k=k), t_end=t_end))
+    p = PresetMap()["concrete-2m"].replace(k=k, payload_height=payload_height)
+    return largest_penetration(simulate(p, t_end=t_end))
 
 
 @cache
 def wall_safe_stiffness() -> float:
-    """Smallest ``k`` [N/m] at which the payload just stops striking the wall: the root of
-    :func:`largest_penetration_at` in ln k, between the fitted k and 1e6 N/m (the model's
-    rattle space, :attr:`decel.DropParams.clearance`).
+    """Smallest ``k`` [N/m] at which a payload :data:`EX2_PAYLOAD_HEIGHT` high just stops
+    striking the wall: the root of :func:`largest_penetration_at` in ln k, between the fitted
+    k and 1e6 N/m (the model's rattle space, :attr:`decel.DropParams.clearance`). With the
+    book's 0.13 m box no k keeps it clear: the shell's deflection alone nearly closes the gap.
 
     Returns
     -------
@@ -151,8 +157,10 @@ EXERCISES = {
     ),
     "concrete-ex2": Exercise(
         answer=wall_safe_stiffness, unit="N/m", rtol=0.01,
-        hint="simulate the fitted set with larger k (DropParams.replace(k=...)) and find where "
-             "max |z| over 0.3 s equals the clearance of rattle_space; bisect in log k",
+        hint="simulate the fitted set with payload_height=0.05 and larger k "
+             "(DropParams.replace) and find where the largest penetration into the wall "
+             "(decel.analysis.phases.largest_penetration) over 0.3 s crosses zero; bisect in "
+             "log k",
     ),
     "concrete-ex3": Exercise(
         answer=payload_share, unit="-", rtol=0.01,

@@ -189,7 +189,8 @@ def compute_drop(values: Mapping[str, object], base: DropParams | None = None) -
     values : mapping of str to object
         Control values by name: the sliders of :data:`DROP_CONTROLS` in their units (``H`` [m],
         ``M``, ``m`` [kg], ``k``, ``K`` [N/m], ``l0``, ``l1`` [m], ``a`` [N/m^(1/2)], ``A``,
-        ``alpha`` [N s/m], ``Delta``, ``delta`` [N], ``t_end`` [s], ``h_wall``, ``payload_height`` [m]) and
+        ``alpha`` [N s/m], ``Delta``, ``delta`` [N], ``t_end`` [s], ``h_wall``,
+        ``payload_height`` [m]) and
         ``"variant"``, ``"payload_start"``, ``"ground"``; missing names take
         :func:`default_values`.
     base : decel.model.params.DropParams or None, optional
