@@ -2,16 +2,21 @@
 
 from __future__ import annotations
 
+import importlib.util
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-#: Jupyter Book 1 run by this interpreter (no PATH lookup: works from a venv not activated)
-JUPYTER_BOOK = (sys.executable, "-c", "from jupyter_book.cli.main import main; main()")
+_SPEC = importlib.util.spec_from_file_location("student_edition",
+                                               ROOT / "tools" / "student_edition.py")
+_TOOL = importlib.util.module_from_spec(_SPEC)
+_SPEC.loader.exec_module(_TOOL)
+#: Jupyter Book 1 run by this interpreter (one definition, the tool's: works from a venv that
+#: is not activated)
+JUPYTER_BOOK = _TOOL.JUPYTER_BOOK
 BUILD_TIMEOUT = 1800  # whole book build [s]; notebooks run with a 300 s cell timeout
 
 
