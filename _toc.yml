@@ -1,4 +1,5 @@
 # Table of contents of the decel book (Jupyter Book 1, sphinx-external-toc format).
+# Generated from decel/chapters.toml by `python tools/build_book.py --toc`: edit that file.
 format: jb-book
 root: book/intro
 parts:

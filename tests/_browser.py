@@ -1,6 +1,7 @@
 """What the two browser tests of the explorer share (tests/test_voila.py, test_jupyterlab.py).
 
-A headless Chromium found (or installed by ``.ci/browser-deps``), a local server started on a
+A headless Chromium found (installed before the tests by ``.ci/browser-deps``, which the
+README's test command runs first; no test installs anything), a local server started on a
 free loopback port and always stopped with every process it started, one deadline for all
 waits, and the check that moving the drop explorer's spring slider changes its readout, its
 value and its figure.
@@ -20,9 +21,9 @@ from pathlib import Path
 
 import psutil
 import pytest
+from _tools import require_tools
 
 ROOT = Path(__file__).resolve().parents[1]
-INSTALL_TIMEOUT = 900.0  # apt-get of chromium, only when it is missing [s]
 ARROW_PRESSES = 4  # slider steps moved with the keyboard [-]
 CHROMIUM_FLAGS = (
     "--headless", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
@@ -33,23 +34,11 @@ READOUT_CSS = ".widget-html-content"
 K_LABEL = "spring k [N/m]"
 
 
-def _browser() -> tuple[str, str] | None:
-    found = shutil.which("chromium"), shutil.which("chromedriver")
-    return found if all(found) else None
-
-
-def browser_or_skip() -> tuple[str, str]:
-    """Paths of chromium and chromedriver; installs them first if missing, else skips."""
-    found = _browser()
-    if found is None:
-        proc = subprocess.run(["bash", str(ROOT / ".ci" / "browser-deps")], capture_output=True,
-                              text=True, stdin=subprocess.DEVNULL, timeout=INSTALL_TIMEOUT)
-        found = _browser()
-        if found is None:
-            pytest.skip("no headless browser: chromium/chromedriver missing and .ci/browser-deps "
-                        f"could not install them (exit {proc.returncode}: "
-                        f"{proc.stderr.strip()[-300:]})")
-    return found
+def require_browser() -> tuple[str, str]:
+    """Paths of chromium and chromedriver. When either is missing: a failure when ``CI`` is
+    set, a skip otherwise, both naming the install command (``bash .ci/browser-deps``)."""
+    require_tools(("chromium", "chromedriver"), ".ci/browser-deps")
+    return shutil.which("chromium"), shutil.which("chromedriver")
 
 
 def script_beside_python(name: str, package: str) -> list[str]:

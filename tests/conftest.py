@@ -1,39 +1,26 @@
-"""Session fixtures shared by the book tests: one build of the whole book per test run."""
+"""Session fixtures shared by the book tests: one build of the whole book per test run, from
+the notebooks' committed outputs (execution off): nbval has executed and compared every
+notebook earlier in the same run, so no notebook is executed twice."""
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import time
 from pathlib import Path
 
 import pytest
+from _book import book_command
 
 ROOT = Path(__file__).resolve().parents[1]
-_SPEC = importlib.util.spec_from_file_location("student_edition",
-                                               ROOT / "tools" / "student_edition.py")
-_TOOL = importlib.util.module_from_spec(_SPEC)
-_SPEC.loader.exec_module(_TOOL)
-#: Jupyter Book 1 run by this interpreter (one definition, the tool's: works from a venv that
-#: is not activated)
-JUPYTER_BOOK = _TOOL.JUPYTER_BOOK
-BUILD_TIMEOUT = 1800  # whole book build [s]; notebooks run with a 300 s cell timeout
+BUILD_TIMEOUT = 1800  # whole book build [s]
 
 
 @pytest.fixture(scope="session")
 def built_book(tmp_path_factory):
-    """Build the whole book once; return (completed process, html folder, seconds)."""
+    """Build the whole book once, executing no notebook; return (completed process, html
+    folder, seconds)."""
     out = tmp_path_factory.mktemp("book-build")
-    cmd = [
-        *JUPYTER_BOOK,
-        "build",
-        str(ROOT),
-        "--path-output",
-        str(out),
-        "-W",
-        "--builder",
-        "html",
-    ]
+    cmd = book_command(out, "html")
     start = time.perf_counter()
     proc = subprocess.run(
         cmd,

@@ -2,7 +2,9 @@
 
 The build test runs ``jupyter-book build <repo> -W --builder html`` once per session into a
 temporary output folder (so a developer's ``_build`` and its execution cache are neither used
-nor touched: every notebook is executed afresh, as on CI). It is marked ``book``; deselect it
+nor touched), with notebook execution off: it takes the committed outputs, which nbval has
+executed and compared earlier in the same run (``conftest.py`` runs the nbval items before
+the builds), so each notebook is executed once per run. It is marked ``book``; deselect it
 with ``-m "not book"``. The notebook checks below it need no build and always run.
 """
 
@@ -15,7 +17,9 @@ from pathlib import Path
 from urllib.parse import unquote, urlsplit
 
 import pytest
-from _book import TOC_FILES, output_text
+from _book import EXECUTING, TOC_FILES, output_text
+
+from decel import chapters
 
 ROOT = Path(__file__).resolve().parents[1]
 # Attributes through which a page makes the browser fetch something.
@@ -84,6 +88,15 @@ def test_build_succeeds_with_warnings_as_errors(built_book):
         f"build failed after {seconds:.0f} s:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}"
     )
     assert "build succeeded" in proc.stdout
+
+
+@pytest.mark.book
+def test_build_executes_no_notebook(built_book):
+    """nbval executes every notebook of the book once per run (the run's summary counts
+    them); the build takes their committed outputs and must execute none again."""
+    proc, _, _ = built_book
+    executed = EXECUTING.findall(proc.stdout + proc.stderr)
+    assert not executed, f"the book build executed notebooks: {executed}"
 
 
 @pytest.mark.book
@@ -343,8 +356,8 @@ def test_notebook_is_committed_executed_and_clean(path):
 
 
 # notebooks for a live kernel only (Voila / JupyterLab): their widgets would render blank in
-# the static book, so they are kept out of the toc on purpose
-LIVE_ONLY = {"book/explorer"}
+# the static book, so they are kept out of the toc on purpose (the registry's kind "live")
+LIVE_ONLY = {p.doc for p in chapters.pages(kind="live")}
 
 
 def test_every_notebook_is_in_the_toc():
@@ -379,5 +392,12 @@ def test_ci_runs_the_readme_test_command():
     ci = (ROOT / ".ci" / "run").read_text(encoding="utf8")
     assert "set -euo pipefail" in ci
     assert test_commands[0] in ci.splitlines(), ".ci/run does not run the README test command"
-    for step in ("pip install -r requirements.txt", "pip install -e . --no-deps", "pytest"):
+    for step in ("bash .ci/tex-deps", "bash .ci/browser-deps",
+                 "pip install -r requirements.txt", "pip install -e . --no-deps", "pytest"):
         assert step in test_commands[0]
+    # the system tools come before the tests, and no test installs anything
+    assert test_commands[0].index(".ci/browser-deps") < test_commands[0].index("pytest")
+    tests = [p for p in (ROOT / "tests").glob("*.py") if p.name != Path(__file__).name]
+    installing = [p.name for p in tests
+                  if re.search(r"apt-get|/ \"\.ci\" /", p.read_text("utf8"))]
+    assert not installing, f"tests that install system tools: {installing}"

@@ -8,6 +8,7 @@ from functools import cache
 import numpy as np
 import pytest
 import sympy as sp
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -43,7 +44,7 @@ def _setup(E, h, R, nu):
 
 
 # --------------------------------------------------------------- SymPy vs numeric
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(E=E_, h=h_, R=R_, nu=nu_)
 def test_symbolic_coefficients_equal_numeric(E, h, R, nu):
     sym = _num()["abc"](E, h, R, nu)
@@ -60,7 +61,7 @@ def test_symbolic_energies_and_forces_equal_numeric(e):
     assert float(C.force(e, **p)) == pytest.approx(f1 if e <= p["e_c"] else f2, rel=1e-12)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(nu=nu_)
 def test_critical_ratio_solves_reduced_equation(nu):
     s_c = C.critical_ratio(nu)
@@ -76,7 +77,7 @@ def test_critical_equation_is_free_of_E_h_R():
     assert g.free_symbols == {s, SC.symbols()[4]}
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(E=E_, h=h_, R=R_, nu=nu_)
 def test_e_c_is_smallest_positive_root_of_energy_equality(E, h, R, nu):
     e_c = C.critical_deflection(h=h, nu=nu)
@@ -120,7 +121,7 @@ def test_force_is_derivative_of_energy(frac):
     assert float(C.force(e, **p)) == pytest.approx(fd, rel=1e-7)
 
 
-@settings(max_examples=80)
+@settings(max_examples=examples(80))
 @given(E=E_, h=h_, R=R_, nu=nu_, u1=st.floats(0.0, 5.0), u2=st.floats(0.0, 5.0))
 def test_force_monotone_within_each_phase(E, h, R, nu, u1, u2):
     p = _setup(E, h, R, nu)

@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 from _book import TOC_FILES, output_text
 
+from decel import chapters
 from decel.model.params import UNITS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,12 +24,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 TOC = TOC_FILES
 PAGES = [f for f in TOC if (ROOT / f"{f}.ipynb").exists()]
-# pages that are not taught chapters: the report summarises the ledger (no objectives,
-# no exercises)
-NOT_CHAPTERS = {"book/report"}
-CHAPTERS = [f for f in PAGES if f not in NOT_CHAPTERS]
+# the taught chapters (the registry's kind "chapter"; the report summarises the ledger, with
+# no objectives and no exercises)
+CHAPTERS = [p.doc for p in chapters.pages(kind="chapter")]
 # chapters with graduate-level material in optional deep dives
-DEEP_DIVES = {"book/shell_modes", "book/exact_solutions", "book/coupled_model"}
+DEEP_DIVES = {p.doc for p in chapters.pages() if p.deep_dive}
 KINDS = ("derive", "compute", "interpret")
 EXERCISE = re.compile(r"^(?:`{3,}|:{3,})\{exercise\}\s*(.*)$", re.MULTILINE)
 _KIND = "|".join(KINDS)

@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
@@ -181,7 +182,7 @@ def test_paper_variant_needs_the_coupling_work():
 # ----------------------------------------------------------------------------- budget closure
 
 
-@settings(max_examples=8, deadline=None)
+@settings(max_examples=examples(8), deadline=None)
 @example(A=30.0, B=37.0, Delta=8.0, Ba=0.0, alpha=2.625, delta=10.0, variant="consistent")
 @example(A=11.282, B=48.143, Delta=10.8, Ba=0.0387, alpha=2.646, delta=6.116,
          variant="consistent")

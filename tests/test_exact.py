@@ -7,6 +7,7 @@ import math
 import mpmath
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import solve_ivp
@@ -112,7 +113,7 @@ def test_phase1_speed_sign_is_ignored():
                                                                           V0=V0)
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 @given(a=st.floats(1.0, 1e3), b=st.floats(0.0, 1e6), m=st.floats(0.1, 10.0),
        V0=st.floats(0.05, 10.0), f1=st.floats(0.0, 1.0), f2=st.floats(0.0, 1.0))
 def test_phase1_time_monotone(a, b, m, V0, f1, f2):
@@ -304,7 +305,7 @@ def test_oscillation_against_ode_integration():
     assert ex.oscillation(Z0, t=times, **kw) == pytest.approx(sol.y[0], abs=1e-7 * Z0)
 
 
-@settings(max_examples=10, deadline=None)
+@settings(max_examples=examples(10), deadline=None)
 @given(Z0=st.floats(1e-4, 0.05), frac=st.floats(0.0, 1.0))
 def test_oscillation_bounded_by_amplitude(Z0, frac):
     a, b, c, e_c = _coeffs()

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 
-from decel.exercises import CHAPTERS, check, known
+from decel.exercises import chapter_modules, check, known
 from decel.exercises.base import Exercise
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -23,7 +23,7 @@ IDS = known()
 
 
 def _exercise(key: str) -> Exercise:
-    return next(mod.EXERCISES[key] for mod in CHAPTERS if key in mod.EXERCISES)
+    return next(mod.EXERCISES[key] for mod in chapter_modules() if key in mod.EXERCISES)
 
 
 @pytest.mark.parametrize("key", IDS)

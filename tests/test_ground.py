@@ -7,6 +7,7 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.optimize import brentq
@@ -21,7 +22,7 @@ from decel.paper.claims import ground_types as cs
 from decel.paper.grounds import calibration, tables
 
 BASE = gr.default_base()
-_FAST = settings(max_examples=8, deadline=None)
+_FAST = settings(max_examples=examples(8), deadline=None)
 
 
 # --- names and validation ---------------------------------------------------------------

@@ -16,9 +16,10 @@ checks that no cell wrote an error or to stderr. The server and its kernel are a
 terminated. All waits share one deadline of 300 s; each wait's time is printed (pytest shows it
 when the test fails).
 
-When chromium or chromedriver is missing the test first runs ``.ci/browser-deps`` (apt-get as
-root); it is skipped, with the reason, only when that cannot install them. The browser, server
-and slider helpers are shared with the Voila test (``tests/_browser.py``).
+Chromium and chromedriver come from ``.ci/browser-deps``, run by the README's test command
+before the tests; when they are missing the test fails under CI and is skipped elsewhere,
+naming that command. Marked ``browser``. The browser, server and slider helpers are shared
+with the Voila test (``tests/_browser.py``).
 """
 
 from __future__ import annotations
@@ -30,20 +31,23 @@ import subprocess
 import time
 from pathlib import Path
 
+import pytest
 from _browser import (
     K_LABEL,
     READOUT_CSS,
     ROOT,
-    browser_or_skip,
     check_slider_moves_readout,
     chromium_driver,
     free_port,
+    require_browser,
     script_beside_python,
     selenium_or_fail,
     stop,
     wait_for_port,
     waiter,
 )
+
+pytestmark = pytest.mark.browser
 
 NOTEBOOK = ROOT / "book" / "explorer.ipynb"
 DEADLINE = 300.0  # all waits of the test together [s] (JupyterLab loads slowly on a busy machine)
@@ -97,7 +101,7 @@ def test_slider_moves_readout_in_jupyterlab(tmp_path):
     selenium_or_fail()
     from selenium.webdriver.common.by import By
 
-    chromium, chromedriver = browser_or_skip()
+    chromium, chromedriver = require_browser()
     shipped = NOTEBOOK.read_bytes()
     start = time.monotonic()
     deadline = start + DEADLINE

@@ -8,6 +8,7 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -22,20 +23,29 @@ SIGN = st.sampled_from((-1, 0, 1))
 SLIDE = st.sampled_from((-1, 1))
 
 
+def _magnitude(hi: float, floor: float):
+    """0 exactly, or a value in [floor, hi]: a coefficient that is either absent or of
+    physical size (no subnormal, no 1e-300: their SymPy and numeric round-offs differ)."""
+    return st.one_of(st.just(0.0), st.floats(floor, hi))
+
+
 @st.composite
 def drop_params(draw, payload=None, damped=None):
     """A physically sensible DropParams (SI); ``damped``: None any, True A, alpha > 0."""
     l0 = draw(st.floats(0.03, 0.15))
-    lo_damp = 0.1 if damped else 0.0
+    if damped:
+        A, alpha = draw(st.floats(0.1, 100.0)), draw(st.floats(0.01, 10.0))
+    elif damped is None:
+        A, alpha = draw(_magnitude(100.0, 1e-3)), draw(_magnitude(10.0, 1e-4))
+    else:
+        A = alpha = 0.0
     return DropParams(
         M=draw(st.floats(0.2, 5.0)), m=draw(st.floats(0.05, 2.0)),
         k=draw(st.floats(100.0, 2e4)), l0=l0, l1=l0 * draw(st.floats(1.0, 1.5)),
         L0=draw(st.floats(0.05, 0.3)), a=draw(st.floats(100.0, 1e4)),
-        K=draw(st.floats(0.0, 1e5)), b=draw(st.floats(0.0, 1e6)),
-        A=0.0 if damped is False else draw(st.floats(lo_damp, 100.0)),
-        alpha=0.0 if damped is False else draw(st.floats(lo_damp / 10, 10.0)),
-        B=draw(st.floats(0.0, 10.0)), Ba=draw(st.floats(0.0, 1.0)),
-        Delta=draw(st.floats(0.0, 10.0)), delta=draw(st.floats(0.0, 10.0)),
+        K=draw(_magnitude(1e5, 1.0)), b=draw(_magnitude(1e6, 1.0)), A=A, alpha=alpha,
+        B=draw(_magnitude(10.0, 1e-4)), Ba=draw(_magnitude(1.0, 1e-5)),
+        Delta=draw(_magnitude(10.0, 1e-4)), delta=draw(_magnitude(10.0, 1e-4)),
         payload=draw(st.booleans()) if payload is None else payload,
         payload_height=draw(st.floats(0.01, 0.05)),  # leaves rattle space for L0 >= 0.05 m
     )
@@ -78,7 +88,7 @@ def _assert_jac_close(J, ref, rtol, noise=0.0):
     assert np.all(ok), (J, ref)
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=examples(150), deadline=None)
 @given(p=drop_params(), variant=VARIANT, contact=st.booleans(), phase=st.sampled_from((1, 2)),
        sZ=SIGN, sz=SIGN, u=st.floats(1e-4, 0.9), Zd=st.floats(-5.0, 5.0),
        z=st.floats(-0.05, 0.05), zd=st.floats(-5.0, 5.0))
@@ -98,7 +108,7 @@ def sympy_jacobians():
     return {var: sp.lambdify(args, sym.jacobian(var, s), "numpy") for var in VARIANTS}
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(p=drop_params(payload=True), variant=VARIANT, sZ=SLIDE, sz=SLIDE,
        u=st.floats(1e-4, 0.9), Zd=st.floats(-5.0, 5.0), z=st.floats(-0.05, 0.05),
        zd=st.floats(-5.0, 5.0))
@@ -134,7 +144,7 @@ def _linear_args(p):
     return p.M, p.m, kc, ks, p.A, p.alpha
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(p=REST, variant=VARIANT)
 def test_linear_matrix_matches_linearize_and_sympy(sympy_linear, p, variant):
     J, _ = lin.linearize(p, variant=variant)
@@ -153,7 +163,7 @@ def test_sympy_equilibrium_conditions(variant):
     assert sp.simplify(cond["f"] - s.m * s.g) == 0
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(p=REST, variant=VARIANT)
 def test_equilibrium_is_a_fixed_point(p, variant):
     p = p.replace(Delta=0.0, delta=0.0)  # Coulomb terms are dropped in the linearization
@@ -186,7 +196,7 @@ def _chain_frequencies(p):
     return math.sqrt((s - root) / 2), math.sqrt((s + root) / 2)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(p=REST_UNDAMPED)
 def test_undamped_consistent_eigenvalues_are_chain_modes(p):
     w = lin.eigenvalues(p, variant="consistent")
@@ -195,7 +205,7 @@ def test_undamped_consistent_eigenvalues_are_chain_modes(p):
     np.testing.assert_allclose(w.imag, [-hi, -lo, lo, hi], rtol=1e-7)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(p=REST_DAMPED, variant=VARIANT)
 def test_damping_makes_all_modes_decay(p, variant):
     assert np.all(lin.eigenvalues(p, variant=variant).real < 0.0)
@@ -209,14 +219,28 @@ def test_coulomb_terms_do_not_enter(variant):
     assert np.array_equal(J0, J1) and np.array_equal(x0, x1)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(p=REST, variant=VARIANT)
 def test_char_poly_matches_matrix_and_sympy(sympy_linear, p, variant):
     c = lin.char_poly(p, variant=variant)
     J, _ = lin.linearize(p, variant=variant)
     np.testing.assert_allclose(c, np.poly(J), rtol=1e-7, atol=1e-9 * np.max(np.abs(c)))
     cs = np.array(sympy_linear[variant][1](*_linear_args(p)), dtype=float)
-    np.testing.assert_allclose(c, cs, rtol=1e-12)
+    # a coefficient can vanish (no damping): an absolute tolerance at the polynomial's scale
+    np.testing.assert_allclose(c, cs, rtol=1e-12, atol=1e-13 * np.max(np.abs(c)))
+
+
+@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("alpha", [5e-324, 1e-300, 0.0])
+def test_char_poly_with_a_vanishing_damping_coefficient(sympy_linear, variant, alpha):
+    """The failure hypothesis once drew (alpha = 5e-324, a subnormal): the coefficients that
+    damping makes are then ~1e-320 in SymPy and in numpy, equal only to an absolute
+    tolerance at the polynomial's scale."""
+    p = DropParams(A=0.0, alpha=alpha, payload=True)
+    assert _has_rest(p)
+    c = lin.char_poly(p, variant=variant)
+    cs = np.array(sympy_linear[variant][1](*_linear_args(p)), dtype=float)
+    np.testing.assert_allclose(c, cs, rtol=1e-12, atol=1e-13 * np.max(np.abs(c)))
 
 
 def test_paper_variant_is_block_triangular():
@@ -230,7 +254,7 @@ def test_paper_variant_is_block_triangular():
                      - ((s.M + s.m) * s.lam**2 + s.alpha * s.lam + s.ks)) == 0
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(p=REST)
 def test_paper_eigenvalues_are_those_of_each_block(p):
     J, _ = lin.linearize(p, variant="paper")
@@ -269,7 +293,7 @@ def test_partial_damping_readings():
     assert sp.simplify(eqs[3].subs(sol1[0])) != 0
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 @given(p=REST)
 def test_printed_polynomial_numeric(p):
     kw = lin.printed_arguments(p)

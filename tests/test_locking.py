@@ -8,6 +8,7 @@ import math
 
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.signal import find_peaks
@@ -36,7 +37,7 @@ def test_opposition_is_minus_one():
     assert lk.correlation(t, a, -0.5 * a + 2.0) == pytest.approx(-1.0, abs=1e-12)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 @given(frac=st.floats(0.0, 1.0))
 def test_known_shift_gives_its_cosine(frac):
     # over whole periods, <sin x sin(x - phi)> / <sin^2> = cos(phi); trapezoid error ~ h^2

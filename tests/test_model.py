@@ -12,6 +12,7 @@ import math
 
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -115,7 +116,7 @@ def test_empty_container_ignores_payload():
 # ----------------------------------------------------------------------------- Newton
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(states_and_modes())
 def test_consistent_momentum_balance(sm):
     """M Zdd + m (Zdd + zdd) = all external forces (gravity, contact, damping, air)."""
@@ -129,7 +130,7 @@ def test_consistent_momentum_balance(sm):
         assert fr.phi_Z == (-FULL.Delta * mode.sZ if mode.contact else 0.0)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(states_and_modes())
 def test_payload_equation_both_variants(sm):
     y, mode = sm
@@ -236,7 +237,7 @@ def test_forces_report_contact_force_only_in_contact(variant):
 # ----------------------------------------------------------------------------- power balance
 
 
-@settings(max_examples=150, deadline=None)
+@settings(max_examples=examples(150), deadline=None)
 @given(states_and_modes(), st.sampled_from(VARIANTS))
 def test_dissipation_rates_nonnegative(sm, variant):
     y, mode = sm
@@ -268,7 +269,7 @@ def _mech_energy_rate(y, d, p, mode, variant):
             - f * zd - el * Zd)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(states_and_modes(), st.sampled_from(VARIANTS))
 def test_power_balance(sm, variant):
     """dE/dt + sum of dissipation rates - coupling power = 0 at every state and mode."""

@@ -1,17 +1,16 @@
-"""The whole-book PDF: Sphinx's LaTeX builder (xelatex), offline, from the HTML build's cache.
+"""The whole-book PDF: Sphinx's LaTeX builder (xelatex), offline, executing no notebook.
 
 The README's PDF command is run in the output folder of the session's HTML build
-(``built_book``, tests/conftest.py): ``jupyter-book build <repo> --path-output <out>
---builder pdflatex`` with the same source folder and output path, so it must take every
-notebook from that build's execution cache (``<out>/_build/.jupyter_cache``) and execute
-none. Then the HTML build is run again, as the README says, and the landing page must link
-the PDF, copied into the HTML book by ``tools/pdf_edition.py``.
+(``built_book``, tests/conftest.py), with the test builds' config (``_book.book_command``:
+notebook execution off, the committed outputs that nbval has just executed and compared), so
+it must execute no notebook. Then the HTML build is run again, as the README says, and the
+landing page must link the PDF, copied into the HTML book by ``tools/pdf_edition.py``.
 
-TeX Live comes from Debian through ``.ci/tex-deps`` (called when xelatex, latexmk or
-poppler's pdftotext/pdfinfo are missing); the tests are skipped, with the reason, only when
-that cannot install them. Marked ``book``. Time on the project's 2-core machine after the HTML
-build: about 3-5 min (PDF build with three xelatex passes, then the HTML rewrite); plus 4-5
-min once for the TeX install.
+TeX Live comes from Debian through ``.ci/tex-deps``, which the README's test command runs
+before the tests; when a tool is missing the tests fail under CI and are skipped elsewhere,
+naming that command (``_tools.require_tools``). Marked ``pdf``. Time on the project's 2-core
+machine after the HTML build: about 3-5 min (PDF build with three xelatex passes, then the
+HTML rewrite).
 """
 
 from __future__ import annotations
@@ -19,25 +18,22 @@ from __future__ import annotations
 import json
 import os
 import re
-import shutil
 import subprocess
-import sys
 import time
 import unicodedata
 from pathlib import Path
 
 import pytest
 import yaml
-from _book import TOC_FILES
+from _book import EXECUTING, TOC_FILES, book_command
+from _tools import require_tools
 
 ROOT = Path(__file__).resolve().parents[1]
 PDF_NAME = "decel.pdf"
-INSTALL_TIMEOUT = 1800  # .ci/tex-deps, only when TeX is missing [s]
 BUILD_TIMEOUT = 1800  # PDF build, LaTeX passes included [s]
 MIN_PAGES = 50
 TOOLS = ("make", "latexmk", "xelatex", "pdftotext", "pdfinfo")
-JUPYTER_BOOK = (sys.executable, "-c", "from jupyter_book.cli.main import main; main()")
-pytestmark = pytest.mark.book
+pytestmark = pytest.mark.pdf
 
 
 def _title(doc: str) -> str:
@@ -60,21 +56,8 @@ def _fold(s: str) -> str:
     return re.sub(r"[^a-z0-9]+", " ", s.lower()).strip()
 
 
-def _tex_or_skip() -> None:
-    if all(shutil.which(t) for t in TOOLS):
-        return
-    proc = subprocess.run(["bash", str(ROOT / ".ci" / "tex-deps")], capture_output=True,
-                          text=True, stdin=subprocess.DEVNULL, timeout=INSTALL_TIMEOUT)
-    missing = [t for t in TOOLS if not shutil.which(t)]
-    if missing:
-        pytest.skip(f"no TeX: {missing} missing and .ci/tex-deps could not install them "
-                    f"(exit {proc.returncode}: {proc.stderr.strip()[-300:]})")
-
-
 def _build(out: Path, builder: str) -> tuple[subprocess.CompletedProcess, float]:
-    cmd = [*JUPYTER_BOOK, "build", str(ROOT), "--path-output", str(out), "--builder", builder]
-    if builder == "html":
-        cmd.append("-W")
+    cmd = book_command(out, builder)
     # LaTeX errors stop the run instead of waiting for an answer on the terminal
     env = {**os.environ, "LATEXOPTS": "-interaction=nonstopmode -halt-on-error"}
     start = time.perf_counter()
@@ -93,7 +76,7 @@ def _fail_unless_ok(proc, seconds, what):
 def book_pdf(html_dir):
     """The README's PDF command after the session's HTML build, then its HTML build again:
     (pdf path, pdf build, html rebuild, landing page before the PDF existed)."""
-    _tex_or_skip()
+    require_tools(TOOLS, ".ci/tex-deps")
     out = html_dir.parent.parent
     landing = html_dir / "book" / "intro.html"
     before = landing.read_text(encoding="utf8")
@@ -112,18 +95,13 @@ def pdf_text(book_pdf):
                           text=True, check=True, timeout=120).stdout
 
 
-def test_pdf_is_built_from_the_html_builds_cache(book_pdf):
+def test_pdf_is_built_without_executing_a_notebook(book_pdf):
     pdf, (proc, seconds), _, _ = book_pdf
     assert pdf.is_file() and pdf.stat().st_size > 100_000, f"no PDF at {pdf}"
     log = proc.stdout + proc.stderr
-    executed = re.findall(r"[^\n]*Executing notebook[^\n]*", log)
+    executed = EXECUTING.findall(log)
     assert not executed, f"the PDF build executed notebooks again ({seconds:.0f} s): {executed}"
-    # the notebooks come from the cache (myst-nb says so when Sphinx re-reads a page), or
-    # Sphinx re-reads no page at all (the HTML build's environment is up to date)
-    reread = re.search(r"updating environment: [^\n]*?(\d+) added, (\d+) changed", log)
-    assert reread, "no 'updating environment' line in the PDF build's log"
-    untouched = reread.group(1) == "0" and reread.group(2) == "0"
-    assert "Using cached notebook" in log or untouched, reread.group(0)
+    assert "updating environment" in log, "no 'updating environment' line in the PDF build"
 
 
 def test_pdf_has_plausible_pages_and_every_chapter(book_pdf, pdf_text):
@@ -153,7 +131,7 @@ def test_pdf_sets_every_character(book_pdf, pdf_text):
 def test_landing_page_links_the_pdf_once_built(book_pdf, html_dir):
     pdf, _, (proc, seconds), before = book_pdf
     assert "decel-pdf-edition" not in before, "a PDF link before the PDF was built"
-    assert "Executing notebook" not in proc.stdout + proc.stderr, (
+    assert not EXECUTING.search(proc.stdout + proc.stderr), (
         "the HTML build after the PDF executed notebooks again")
     landing = html_dir / "book" / "intro.html"
     page = landing.read_text(encoding="utf8")

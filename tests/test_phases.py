@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -10,7 +11,7 @@ from decel.analysis.phases import bounces, crossings, impact_phases, payload_osc
 
 
 @given(f=st.floats(0.5, 20.0), phase=st.floats(0.0, 6.0))
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(40), deadline=None)
 def test_crossings_of_a_sine_are_its_zeros(f, phase):
     t = np.linspace(0.0, 1.0, 20001)
     x = np.sin(2 * np.pi * f * t + phase)
@@ -125,7 +126,7 @@ def test_phases_do_not_depend_on_the_sampling():
 
 
 @given(a=st.floats(-5.0, 5.0), b=st.floats(-5.0, 5.0))
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 def test_ground_pull_of_a_line_is_its_negative_triangle(a, b):
     from decel.analysis.phases import ground_pull
 

@@ -18,6 +18,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 import sympy as sp
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from numpy.polynomial import legendre
@@ -29,7 +30,7 @@ from decel.symbolic import shell as sym
 NUS = st.floats(min_value=-0.95, max_value=0.49)
 TAUS = st.floats(min_value=1e-7, max_value=5e-2)
 NS = st.integers(min_value=1, max_value=25)
-FAST = settings(max_examples=60, deadline=None)
+FAST = settings(max_examples=examples(60), deadline=None)
 
 SDLS07 = shell.SDLS07_SHELL
 SDLS07_HZ = shell.SDLS07_PRINTED_HZ
@@ -272,7 +273,7 @@ def test_symbolic_structure():
         assert sym.frequency_polynomial(theory).LC() == M.det()
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(25), deadline=None)
 @given(n=NS, nu=NUS, tau=st.floats(min_value=1e-9, max_value=5e-2),
        theory=st.sampled_from(shell.THEORIES))
 def test_roots_against_mpmath(n, nu, tau, theory):

@@ -8,6 +8,7 @@ import re
 import numpy as np
 import pytest
 import sympy as sp
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.integrate import quad, solve_ivp
@@ -114,7 +115,7 @@ def test_quartic_coefficients_sympy_vs_numeric():
     assert [float(c.subs(vals)) for c in sym] == pytest.approx(list(num), rel=1e-13)
 
 
-@settings(max_examples=300)
+@settings(max_examples=examples(300))
 @given(k=st.floats(1.0, 1e5), m=st.floats(1e-4, 1e3), l1=st.floats(1e-3, 1.0), r=ratio,
        g=st.floats(0.1, 100.0))
 def test_equilibrium_root_selection(k, m, l1, r, g):

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from _hyp import examples
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -9,7 +10,7 @@ from decel.model.synchrony import synchronism
 
 
 @given(f=st.floats(0.5, 5.0), amp=st.floats(0.1, 10.0))
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(30), deadline=None)
 def test_sine_period_and_integral(f, amp):
     # zd = -amp sin(2 pi f t) starts at rest: turning points at 1/(2f) and 1/f
     t = np.linspace(0.0, 3.0 / f, 6001)

@@ -6,8 +6,9 @@ slider with the arrow keys on its focused handle and checks that the readout, th
 value and the figure change. The server (and its kernel) is always terminated. All waits
 share one deadline of 120 s.
 
-When chromium or chromedriver is missing the test first runs ``.ci/browser-deps`` (apt-get as
-root); it is skipped, with the reason, only when that cannot install them. The browser, server
+Chromium and chromedriver come from ``.ci/browser-deps``, run by the README's test command
+before the tests; when they are missing the test fails under CI and is skipped elsewhere,
+naming that command. Marked ``browser``. The browser, server
 and slider helpers are shared with the JupyterLab test (``tests/_browser.py``).
 """
 
@@ -16,20 +17,23 @@ from __future__ import annotations
 import subprocess
 import time
 
+import pytest
 from _browser import (
     K_LABEL,
     READOUT_CSS,
     ROOT,
-    browser_or_skip,
     check_slider_moves_readout,
     chromium_driver,
     free_port,
+    require_browser,
     script_beside_python,
     selenium_or_fail,
     stop,
     wait_for_port,
     waiter,
 )
+
+pytestmark = pytest.mark.browser
 
 NOTEBOOK = "book/explorer.ipynb"
 DEADLINE = 120.0  # all waits of the test together [s]
@@ -39,7 +43,7 @@ def test_slider_moves_readout_in_voila(tmp_path):
     selenium_or_fail()
     from selenium.webdriver.common.by import By
 
-    chromium, chromedriver = browser_or_skip()
+    chromium, chromedriver = require_browser()
     deadline = time.monotonic() + DEADLINE
     port = free_port()
     cmd = script_beside_python("voila", "voila") + [

@@ -13,13 +13,17 @@
 
 Usage::
 
-    python tools/build_book.py
+    python tools/build_book.py          # both editions
+    python tools/build_book.py --toc    # only write _toc.yml from decel/chapters.toml
 
-Any warning or notebook error fails the build (exit code not 0).
+The pages come from the book's one registry, ``decel/chapters.toml`` (:mod:`decel.chapters`);
+``_toc.yml`` is generated from it. Any warning or notebook error fails the build (exit code
+not 0).
 """
 
 from __future__ import annotations
 
+import argparse
 import shutil
 import subprocess
 import sys
@@ -29,8 +33,11 @@ import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
+sys.path.insert(0, str(ROOT))  # this checkout's decel, whatever else is installed
 
 import student_edition  # noqa: E402  (tools/ is not a package)
+
+from decel import chapters  # noqa: E402
 
 HTML = ROOT / "_build" / "html"  # the HTML book
 CACHE = ROOT / "_build" / ".jupyter_cache"  # Jupyter Book's execution cache (execute: cache)
@@ -59,24 +66,22 @@ def place_student_edition(student_html: Path, html: Path = HTML) -> Path:
     return target
 
 
-def toc_files(root: Path = ROOT) -> list[str]:
-    """The pages of ``root / "_toc.yml"`` in order: its ``root`` and every ``file:`` entry
-    (paths without suffix, relative to ``root``)."""
-    def files(node) -> list[str]:
-        if isinstance(node, dict):
-            found = [node[k] for k in ("root", "file") if k in node]
-            return found + [f for v in node.values() if isinstance(v, (dict, list))
-                            for f in files(v)]
-        if isinstance(node, list):
-            return [f for item in node for f in files(item)]
-        return []
-
-    return files(yaml.safe_load((root / "_toc.yml").read_text(encoding="utf8")))
+def toc_files() -> list[str]:
+    """The pages of the book in order, the landing page first (paths without suffix,
+    relative to the repository root), from the registry ``decel/chapters.toml``."""
+    return chapters.toc_files()
 
 
 def toc_notebooks(root: Path = ROOT) -> list[Path]:
-    """The notebooks among the pages of ``_toc.yml`` (:func:`toc_files`)."""
-    return [root / f"{f}.ipynb" for f in toc_files(root) if (root / f"{f}.ipynb").is_file()]
+    """The notebooks among the pages of the book (:func:`toc_files`)."""
+    return [root / f"{f}.ipynb" for f in toc_files() if (root / f"{f}.ipynb").is_file()]
+
+
+def write_toc(root: Path = ROOT) -> Path:
+    """Write ``root / "_toc.yml"`` from the registry (:func:`decel.chapters.toc_yaml`)."""
+    path = root / "_toc.yml"
+    path.write_text(chapters.toc_yaml(), encoding="utf8")
+    return path
 
 
 def execute_in_parallel(notebooks: list[Path], cache: Path = CACHE,
@@ -118,7 +123,13 @@ def execute_in_parallel(notebooks: list[Path], cache: Path = CACHE,
     return 1 if failed else 0
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="Build the HTML book and its student edition.")
+    ap.add_argument("--toc", action="store_true",
+                    help="only write _toc.yml from decel/chapters.toml")
+    if ap.parse_args(argv).toc:
+        print(f"wrote {write_toc()}")
+        return 0
     code = execute_in_parallel(toc_notebooks())
     if code:
         return code

@@ -50,14 +50,35 @@ def setup(app):
     return {"parallel_read_safe": True, "parallel_write_safe": True}
 
 
-def student_config(text: str, cache: Path = CACHE) -> str:
-    """``_config.yml`` text with the student-edition switch, its title and ``cache``."""
+def student_config(text: str, cache: Path = CACHE, *, student: bool = True,
+                   execute: str | None = None) -> str:
+    """``_config.yml`` text with the student-edition switch, its title and ``cache``.
+
+    Parameters
+    ----------
+    text : str
+        The text of ``_config.yml``.
+    cache : pathlib.Path, optional
+        The execution cache to use (default: the main build's).
+    student : bool, optional
+        True (default): the student edition (switch on, title marked); False: the main
+        edition, with only the paths made absolute (for a config file written elsewhere).
+    execute : str or None, optional
+        ``execute.execute_notebooks`` to set (``"off"``: take every notebook's committed
+        outputs, as the test suite does after nbval has executed and compared them); None
+        keeps ``_config.yml``'s.
+
+    Returns
+    -------
+    str
+        The config file's text (YAML).
+    """
     import yaml
 
     cfg = yaml.safe_load(text)
-    cfg["title"] = f"{cfg.get('title', '')} (student edition)"
-    sphinx_cfg = cfg.setdefault("sphinx", {}).setdefault("config", {})
-    sphinx_cfg["decel_student_edition"] = True
+    if student:
+        cfg["title"] = f"{cfg.get('title', '')} (student edition)"
+        cfg.setdefault("sphinx", {}).setdefault("config", {})["decel_student_edition"] = True
     # paths in a config file are read relative to the file: make them absolute, since the
     # student config is written into the output folder
     cfg["sphinx"]["local_extensions"] = {
@@ -67,6 +88,8 @@ def student_config(text: str, cache: Path = CACHE) -> str:
     if "bibtex_bibfiles" in cfg:
         cfg["bibtex_bibfiles"] = [str((ROOT / b).resolve()) for b in cfg["bibtex_bibfiles"]]
     cfg.setdefault("execute", {})["cache"] = str(cache)
+    if execute is not None:
+        cfg["execute"]["execute_notebooks"] = execute
     return yaml.safe_dump(cfg, sort_keys=False)
 
 
@@ -75,11 +98,13 @@ def student_config(text: str, cache: Path = CACHE) -> str:
 JUPYTER_BOOK = (sys.executable, "-c", "from jupyter_book.cli.main import main; main()")
 
 
-def build(output: Path = OUTPUT, cache: Path = CACHE) -> int:
-    """Build the student edition into ``output`` (execution cache ``cache``); exit code."""
+def build(output: Path = OUTPUT, cache: Path = CACHE, execute: str | None = None) -> int:
+    """Build the student edition into ``output`` (execution cache ``cache``; ``execute``:
+    see :func:`student_config`); exit code."""
     output.mkdir(parents=True, exist_ok=True)
     cfg_path = output / "student_config.yml"
-    cfg_path.write_text(student_config((ROOT / "_config.yml").read_text(), cache))
+    cfg_path.write_text(student_config((ROOT / "_config.yml").read_text(), cache,
+                                       execute=execute))
     cmd = [*JUPYTER_BOOK, "build", str(ROOT), "--config", str(cfg_path),
            "--path-output", str(output), "-W", "--builder", "html"]
     return subprocess.call(cmd, cwd=ROOT, stdin=subprocess.DEVNULL)
@@ -91,8 +116,12 @@ def main(argv: list[str] | None = None) -> int:
                     help="output folder (default _build/student; HTML in OUTPUT/_build/html)")
     ap.add_argument("--cache", type=Path, default=CACHE,
                     help="jupyter-cache folder to reuse (default: the main build's)")
+    ap.add_argument("--no-execute", action="store_true",
+                    help="execute no notebook: take the committed outputs (the test suite's "
+                         "build, after nbval has run them)")
     args = ap.parse_args(argv)
-    return build(args.output.resolve(), args.cache.resolve())
+    return build(args.output.resolve(), args.cache.resolve(),
+                 execute="off" if args.no_execute else None)
 
 
 if __name__ == "__main__":

@@ -1,14 +1,17 @@
 """Answer checkers for the book's exercises: ``decel.exercises.check("ch3-ex2", value)``.
 
-Each chapter module of this package (listed in :data:`CHAPTERS`) defines ``EXERCISES``, a
-dict ``id -> Exercise``. An exercise's answer is *computed* by ``decel`` when a student
+Each chapter module of this package defines ``EXERCISES``, a dict ``id -> Exercise``; the
+book's registry (:mod:`decel.chapters`) names each chapter's module, and
+:func:`chapter_modules` gives them in the book's order. An exercise's answer is *computed* by ``decel`` when a student
 checks a value, so no answer is written in the book's sources, student edition included.
 """
 
 from __future__ import annotations
 
 import math
+from types import ModuleType
 
+from decel import chapters
 from decel.exercises import (
     calibration,
     concrete,
@@ -28,17 +31,35 @@ from decel.exercises import (
 )
 from decel.exercises.base import Exercise, Verdict
 
-__all__ = ["Exercise", "Verdict", "check", "known", "CHAPTERS"]
+__all__ = ["Exercise", "Verdict", "check", "known", "chapter_modules"]
 
-#: chapter modules holding exercises (each defines EXERCISES), in the book's order
-CHAPTERS = (shell_modes, contact, exact_solutions, suspension, linearization, introduction,
-            coupled_model, concrete, energy_balance, phase_locking, ground_types, design,
-            calibration, project, interactive)
+#: every exercise module of the package, by dotted name (the book's registry orders them)
+_MODULES = {m.__name__: m for m in (
+    calibration, concrete, contact, coupled_model, design, energy_balance, exact_solutions,
+    ground_types, interactive, introduction, linearization, phase_locking, project,
+    shell_modes, suspension)}
+
+
+def chapter_modules() -> tuple[ModuleType, ...]:
+    """The exercise modules of the book's chapters, in the book's order.
+
+    Returns
+    -------
+    tuple of module
+        The module named by the ``exercises`` field of each entry of
+        ``decel/chapters.toml`` that has one; each defines ``EXERCISES``.
+    """
+    names = [p.exercises for p in chapters.pages() if p.exercises]
+    unknown = [n for n in names if n not in _MODULES]
+    if unknown:
+        raise ValueError(f"decel/chapters.toml names exercise modules {unknown} that "
+                         f"decel.exercises does not import")
+    return tuple(_MODULES[n] for n in names)
 
 
 def _registry() -> dict[str, Exercise]:
     out: dict[str, Exercise] = {}
-    for mod in CHAPTERS:
+    for mod in chapter_modules():
         for key, ex in mod.EXERCISES.items():
             if key in out:
                 raise ValueError(f"exercise id {key!r} is defined twice")
@@ -52,7 +73,7 @@ def known() -> list[str]:
     Returns
     -------
     list of str
-        The exercise ids of every chapter of :data:`CHAPTERS`, sorted.
+        The exercise ids of every chapter of :func:`chapter_modules`, sorted.
     """
     return sorted(_registry())
 

@@ -16,6 +16,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from decel import _validate as v
+from decel import chapters
 from decel.figures import style as st
 from decel.figures.style import STATUS_COLOURS, VARIANT_COLOURS, figure, label, shade_contact
 from decel.paper.claims import LEDGER as claims
@@ -23,15 +24,28 @@ from decel.paper.report import STATUS_MARK, format_with_unit
 
 __all__ = ["first_drop", "status_bars", "claims_by_chapter", "ClaimsByChapter", "CHAPTER_PAGES"]
 
-#: chapter key of a claim -> (chapter title, page of the book or None if not written yet)
-CHAPTER_PAGES: dict[str, tuple[str, str | None]] = {
-    "shell-modes": ("Shell modes of the container", "book/shell_modes"),
-    "contact": ("Contact energy and the phase transition", "book/contact"),
-    "concrete": ("The 2 m drop on concrete", "book/concrete"),
-    "energy_balance": ("Energy balance", "book/energy_balance"),
-    "phase_locking": ("Phase locking", "book/phase_locking"),
-    "ground_types": ("Ground types", "book/ground_types"),
-}
+
+
+class _ChapterPages(Mapping):
+    """chapter key of a claim -> (chapter title, page of the book), read from the book's
+    registry (:mod:`decel.chapters`) when looked up: the chapters whose entry names a
+    claims module."""
+
+    def _table(self) -> dict[str, tuple[str, str | None]]:
+        return {p.key: (p.title, p.doc) for p in chapters.pages() if p.claims}
+
+    def __getitem__(self, key: str) -> tuple[str, str | None]:
+        return self._table()[key]
+
+    def __iter__(self):
+        return iter(self._table())
+
+    def __len__(self) -> int:
+        return len(self._table())
+
+
+#: chapter key of a claim -> (chapter title, page of the book), from ``decel/chapters.toml``
+CHAPTER_PAGES: Mapping[str, tuple[str, str | None]] = _ChapterPages()
 _MS = 1e3  # s -> ms
 _MM = 1e3  # m -> mm
 
@@ -187,7 +201,7 @@ def claims_by_chapter(results: Sequence | None = None) -> ClaimsByChapter:
     --------
     >>> g = claims_by_chapter()
     >>> [key for key, _ in g.groups][:2]
-    ['shell-modes', 'contact']
+    ['shell_modes', 'contact']
     """
     if results is None:
 

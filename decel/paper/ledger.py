@@ -36,6 +36,8 @@ from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
 
+from decel import chapters
+
 __all__ = ["Claim", "ClaimResult", "Ledger", "Reading", "StatementResult", "statements",
            "STATUSES", "BASES", "ROBUSTNESS", "VARIANT_COLUMNS"]
 
@@ -189,7 +191,8 @@ class Claim:
     missing : str
         What the paper does not give ("" if the claim can be computed).
     chapter : str
-        The book chapter that discusses the claim ("" if none).
+        Key of the book chapter that discusses the claim (a key of
+        :mod:`decel.chapters`, e.g. ``"energy_balance"``; "" if none).
     statement : str
         The id of the printed statement this claim is one number of ("" for its own id):
         the two variants of one sentence, the cells of one table share it.
@@ -255,6 +258,8 @@ class Claim:
             raise ValueError(f"claim {self.id!r}: change and compute_changed go together")
         if not self.rtol > 0.0:
             raise ValueError(f"rtol [-] = {self.rtol!r}: must be > 0")
+        if self.chapter:
+            chapters.get(self.chapter)  # a key of the book's registry, or a ValueError
 
     def agrees(self, value: float) -> bool:
         """Whether ``value`` (in ``unit``) satisfies the claim.
@@ -394,13 +399,16 @@ class Ledger(Sequence):
         Parameters
         ----------
         chapter : str or None, optional
-            Keep only the claims of this book chapter; None (default) for all.
+            Keep only the claims of this book chapter (a key of :mod:`decel.chapters`; an
+            unknown key is a ``ValueError``); None (default) for all.
 
         Returns
         -------
         list of ClaimResult
             One result per claim kept, in the ledger's order (:meth:`Claim.evaluate`).
         """
+        if chapter is not None:
+            chapters.get(chapter)  # a key of the book's registry, or a ValueError naming it
         return [c.evaluate() for c in self._all() if chapter is None or c.chapter == chapter]
 
     def __repr__(self) -> str:

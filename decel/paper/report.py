@@ -13,6 +13,7 @@ import html
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from decel import chapters
 from decel.paper.claims import LEDGER as claims
 from decel.paper.ledger import (
     BASES,
@@ -186,7 +187,8 @@ def claims_table(chapter: str | None = None, results: Sequence[ClaimResult] | No
     Parameters
     ----------
     chapter : str or None, optional
-        Keep only the claims of this book chapter; None (default) for all.
+        Keep only the claims of this book chapter (a key of :mod:`decel.chapters`; an
+        unknown key is a ``ValueError``); None (default) for all.
     results : sequence of ClaimResult or None, optional
         Already evaluated claims; None (default) evaluates the ledger ``decel.claims``
         (only the claims of ``chapter``, if given).
@@ -204,8 +206,9 @@ def claims_table(chapter: str | None = None, results: Sequence[ClaimResult] | No
     >>> t.counts()["reproduced"] >= 1
     True
     """
+    if chapter is not None:
+        chapters.get(chapter)  # a key of the book's registry, or a ValueError naming it
     if results is None:
-
         results = claims.evaluate(chapter)
     elif chapter is not None:
         results = [r for r in results if r.chapter == chapter]

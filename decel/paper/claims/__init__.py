@@ -9,13 +9,34 @@ statuses come from :meth:`decel.paper.ledger.Claim.evaluate`.
 
 from __future__ import annotations
 
+from types import ModuleType
+
+from decel import chapters
 from decel.paper.claims import concrete, energy_balance, ground_types, part1, phase_locking
 from decel.paper.ledger import Claim, Ledger
 
-__all__ = ["all_claims", "LEDGER"]
+__all__ = ["all_claims", "chapter_modules", "LEDGER"]
 
-#: the chapter modules, in the order of the ledger
-CHAPTERS = (part1, concrete, energy_balance, phase_locking, ground_types)
+#: every claims module of the package, by dotted name (the registry orders them)
+_MODULES = {m.__name__: m for m in (part1, concrete, energy_balance, phase_locking,
+                                     ground_types)}
+
+
+def chapter_modules() -> tuple[ModuleType, ...]:
+    """The claims modules in the order of the book's registry (each once).
+
+    Returns
+    -------
+    tuple of module
+        The modules named by the ``claims`` fields of ``decel/chapters.toml``, in the
+        order of their first mention.
+    """
+    names = dict.fromkeys(n for p in chapters.pages() for n in p.claims)
+    unknown = [n for n in names if n not in _MODULES]
+    if unknown:
+        raise ValueError(f"decel/chapters.toml names claims modules {unknown} that "
+                         f"decel.paper.claims does not import")
+    return tuple(_MODULES[n] for n in names)
 
 
 def all_claims() -> list[Claim]:
@@ -24,10 +45,20 @@ def all_claims() -> list[Claim]:
     Returns
     -------
     list of Claim
-        The ``claims()`` of each module of ``CHAPTERS``, joined in that order (nothing is
-        evaluated).
+        The ``claims()`` of each module of :func:`chapter_modules`, joined in that order
+        (nothing is evaluated). Each claim's chapter is one whose registry entry names the
+        module that made it.
     """
-    return [c for chapter in CHAPTERS for c in chapter.claims()]
+    out = []
+    for module in chapter_modules():
+        for c in module.claims():
+            named = chapters.get(c.chapter).claims
+            if module.__name__ not in named:
+                raise ValueError(f"claim {c.id!r} of {module.__name__}: its chapter "
+                                 f"{c.chapter!r} names the claims modules {list(named)} in "
+                                 f"decel/chapters.toml")
+            out.append(c)
+    return out
 
 
 #: the ledger of every claim (``decel.claims``); evaluated when first asked

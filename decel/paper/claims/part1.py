@@ -110,7 +110,7 @@ def _table_claims() -> list[Claim]:
                 rtol=_TABLE_RTOL,
                 change="thickness parameter with D = 0.24 m and one fitted prefactor",
                 compute_changed=lambda r=row, c=col: shell_table_changed()[0][r, c],
-                chapter="shell-modes", statement="tab-eee", cell=f"{name}, i = {n}",
+                chapter="shell_modes", statement="tab-eee", cell=f"{name}, i = {n}",
                 basis="fitted scale",
             ))
     return out
@@ -134,7 +134,7 @@ def _container_claims() -> list[Claim]:
                 compute=lambda r=row, w=which: _period_range(r, w, shell_table), rtol=0.05,
                 change="the Table tab:eee change",
                 compute_changed=lambda r=row, w=which: _period_range(r, w, changed),
-                chapter="shell-modes", statement=f"{branch}-periods", cell=which,
+                chapter="shell_modes", statement=f"{branch}-periods", cell=which,
                 basis="fitted scale")
           for branch, row, modes, which, printed in (
               ("flexural", 0, "2-5", "min", 35.0), ("flexural", 0, "2-5", "max", 45.0),
