@@ -1,24 +1,32 @@
-"""The student edition: the same book with every solution left out.
+"""The student edition: the same book with every solution left out, anywhere it is served.
 
-Built by ``tools/student_edition.py`` from the same sources, reusing the execution cache of
-the main build (``tests/test_book.py``'s session build). Every solution's text -- the prose
+Built by ``tools/student_edition.py`` from the same sources with notebook execution off (the
+committed outputs that nbval has executed and compared earlier in the run), like the session's
+main build. Every solution's text -- the prose
 of ``{solution}`` blocks and the code of gated ``{solution-start}`` ... ``{solution-end}``
 cells -- is looked for in both editions: it must be in the main one (so the check can fail)
-and nowhere in the student one, while the exercises themselves stay.
+and nowhere in the student one, while the exercises themselves stay: not in the pages, not in
+the notebooks and sources the pages offer for download (``_sources/``), not in the search
+index, not in its PDF (marker ``pdf``); every link of the edition resolves, and its texts say
+which edition they are in. Issue 22, part 1.
 """
 
 from __future__ import annotations
 
 import html
 import json
+import os
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
-from _book import BUILD_BOOK
+from _book import BUILD_BOOK, EXECUTING, JUPYTER_BOOK
+from _tools import require_tools
+from sphinx.search.en import SearchEnglish
+
+STUDENT_TOOL = BUILD_BOOK.student_edition
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -82,21 +90,6 @@ def _fold(s: str) -> str:
     return re.sub(r"[^a-z0-9]+", " ", s.lower()).strip()
 
 
-@pytest.fixture(scope="session")
-def student_html(built_book, tmp_path_factory):
-    _, main_html, _ = built_book
-    out = tmp_path_factory.mktemp("student-build")
-    cache = main_html.parent / ".jupyter_cache"
-    proc = subprocess.run(
-        [sys.executable, str(ROOT / "tools" / "student_edition.py"), str(out), "--cache",
-         str(cache)], cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL,
-        timeout=1800,
-    )
-    if proc.returncode != 0:
-        pytest.fail(f"student edition build failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}")
-    return out / "_build" / "html"
-
-
 @pytest.mark.book
 def test_no_solution_reaches_the_student_edition(html_dir, student_html):
     sols, titles = _snippets()
@@ -142,3 +135,191 @@ def test_instructors_page_links_the_student_edition_where_the_book_command_puts_
         assert placed in target.parents
     landing = (placed / "book" / "intro.html").read_text(encoding="utf8")
     assert "(student edition)" in landing
+
+
+def _notebook_text(nb: dict) -> str:
+    """Sources and text outputs of a notebook, joined."""
+    parts = []
+    for cell in nb["cells"]:
+        parts.append("".join(cell["source"]))
+        for out in cell.get("outputs", []):
+            parts.append("".join(out.get("text", "")))
+            parts += ["".join(v) for k, v in out.get("data", {}).items()
+                      if k.startswith("text/")]
+    return "\n".join(parts)
+
+
+def _served_text(path: Path) -> str:
+    """What a reader gets from one file of the built edition, as text."""
+    raw = path.read_text(encoding="utf8", errors="replace")
+    if path.suffix == ".ipynb":
+        return _notebook_text(json.loads(raw))
+    if path.suffix == ".html":
+        raw = re.sub(r"<script.*?</script>|<style.*?</style>", " ", raw, flags=re.DOTALL)
+        return html.unescape(re.sub(r"<[^>]+>", "", raw))
+    return raw
+
+
+TEXT_SUFFIXES = {".html", ".ipynb", ".md", ".txt", ".js", ".json", ".py", ".tex"}
+
+
+@pytest.mark.book
+def test_nothing_the_student_build_serves_holds_a_solution(html_dir, student_html):
+    """Every text file of the student edition's HTML folder: pages, the notebooks and sources
+    of the download buttons, scripts; the search index separately below."""
+    sols, _ = _snippets()
+    sols = [x for x in sols if len(_fold(x)) >= 25]
+    files = [p for p in student_html.rglob("*") if p.is_file() and p.suffix in TEXT_SUFFIXES]
+    served = {p: _fold(_served_text(p)) for p in files}
+    main_sources = _fold(" ".join(_served_text(p)
+                                  for p in (html_dir / "_sources").rglob("*.ipynb")))
+    present = [x for x in sols if _fold(x) in main_sources]
+    assert len(present) >= 10, f"the detector finds too few solutions in the main edition's " \
+                               f"downloads: {present}"
+    leaks = sorted({(str(p.relative_to(student_html)), x) for p, text in served.items()
+                    for x in sols if _fold(x) in text})
+    assert not leaks, f"solution text served by the student edition: {leaks[:5]}"
+    downloads = sorted((student_html / "_sources").rglob("*.ipynb"))
+    assert downloads, "the student edition offers no notebook for download"
+
+
+@pytest.mark.book
+def test_student_downloads_are_the_student_notebooks(student_html):
+    pages = [p for p in BUILD_BOOK.toc_notebooks()]
+    for page in pages:
+        doc = page.relative_to(ROOT).with_suffix("")
+        served = json.loads((student_html / "_sources" / f"{doc}.ipynb").read_text("utf8"))
+        committed = json.loads(page.read_text(encoding="utf8"))
+        assert served == STUDENT_TOOL.student_notebook(committed), f"{doc}: download differs"
+        text = _notebook_text(served)
+        assert "{solution" not in text, f"{doc}: a solution marker in the download"
+        assert text.count("{exercise}") == _notebook_text(committed).count("{exercise}")
+
+
+def _index_terms(folder: Path) -> set[str]:
+    raw = (folder / "searchindex.js").read_text(encoding="utf8")
+    data = json.loads(raw[raw.index("(") + 1:raw.rindex(")")])
+    return set(data["terms"]) | set(data.get("titleterms", {}))
+
+
+def _words(text: str) -> set[str]:
+    return set(re.findall(r"[a-z]{6,}", text.lower()))
+
+
+@pytest.mark.book
+def test_search_index_holds_no_word_found_only_in_solutions(html_dir, student_html):
+    """The words that occur in the solutions and nowhere else in the book's sources must be
+    in the main edition's search index (the detector) and not in the student edition's."""
+    everything, outside = set(), set()
+    for page in BUILD_BOOK.toc_notebooks():
+        nb = json.loads(page.read_text(encoding="utf8"))
+        everything |= _words(_notebook_text(nb))
+        outside |= _words(_notebook_text(STUDENT_TOOL.student_notebook(nb)))
+    for page in (ROOT / "book").glob("*.md"):
+        outside |= _words(page.read_text(encoding="utf8"))
+    stem = SearchEnglish({}).stem
+    only_solutions = {stem(w) for w in everything - outside} - {stem(w) for w in outside}
+    main, student = _index_terms(html_dir), _index_terms(student_html)
+    found = only_solutions & main
+    assert len(found) >= 20, f"too few solution-only words in the main index: {sorted(found)}"
+    leaked = sorted(only_solutions & student)
+    assert not leaked, f"words found only in solutions are in the student search index: " \
+                       f"{leaked[:20]}"
+
+
+def _dead_links(folder: Path) -> list[str]:
+    dead = []
+    for page in folder.rglob("*.html"):
+        for link in re.findall(r"""(?:href|src)=["']([^"'#?]+)""", page.read_text("utf8")):
+            if re.match(r"[a-z][a-z0-9+.-]*:|//", link, flags=re.IGNORECASE):
+                continue  # mailto:, data:, an absolute URL: not a file of the edition
+            if not (page.parent / link).exists():
+                dead.append(f"{page.relative_to(folder)} -> {link}")
+    return sorted(set(dead))
+
+
+@pytest.mark.book
+def test_every_link_of_the_student_edition_resolves(student_html):
+    dead = _dead_links(student_html)
+    assert not dead, f"dead links in the student edition: {dead[:10]}"
+
+
+@pytest.mark.book
+def test_student_edition_says_which_edition_it_is(student_html, html_dir):
+    def page(folder, doc):
+        return _fold(_served_text(folder / f"{doc}.html"))
+
+    student, main = page(student_html, "book/instructors"), page(html_dir, "book/instructors")
+    assert "this is the student edition" in student
+    assert "give your students that link" not in student
+    assert "give your students that link" in main and "this is the student edition" not in main
+    for doc in ("book/introduction", "book/project"):
+        text = page(student_html, doc)
+        assert "student edition leaves" in text, f"{doc} does not say the solutions are out"
+
+
+def test_student_notebook_removes_every_kind_of_solution():
+    """The student version of a notebook, on a small one with each kind of solution."""
+    def md(text):
+        return {"cell_type": "markdown", "metadata": {}, "source": text}
+
+    def code(text):
+        return {"cell_type": "code", "metadata": {}, "source": text, "outputs": [],
+                "execution_count": None}
+
+    nb = {"nbformat": 4, "nbformat_minor": 5, "metadata": {}, "cells": [
+        md("Intro.\n```{exercise} Ex — compute\n:label: a-ex1\nDo it.\n```\n"
+           "```{solution} a-ex1\n:class: dropdown\nSECRET ONE\n```\nAfter."),
+        md("````{solution} a-ex1\nSECRET TWO\n```python\nx = 1\n```\nSECRET THREE\n````"),
+        md("Kept.\n```{solution-start} a-ex1\n:class: dropdown\n```\nSECRET FOUR"),
+        code("SECRET_CODE = 1"),
+        md("SECRET FIVE\n```{solution-end}\n```\nKept too."),
+        code("visible = 2"),
+    ]}
+    out = STUDENT_TOOL.student_notebook(nb)
+    text = _notebook_text(out)
+    assert "SECRET" not in text and "{solution" not in text
+    for kept in ("Intro.", "Do it.", "After.", "Kept.", "Kept too.", "visible = 2"):
+        assert kept in text
+    assert len(out["cells"]) == 4 and nb["cells"][3]["source"] == "SECRET_CODE = 1"
+    with pytest.raises(ValueError, match="solution-end"):
+        STUDENT_TOOL.student_notebook({**nb, "cells": nb["cells"][2:4]})
+
+
+@pytest.fixture(scope="session")
+def student_pdf(student_html):
+    """The student edition's PDF, built in the student build's folder with its config, then
+    its HTML again (whose landing page then links the PDF): (pdf path, build logs)."""
+    require_tools(("make", "latexmk", "xelatex", "pdftotext"), ".ci/tex-deps")
+    out = student_html.parent.parent
+    base = [*JUPYTER_BOOK, "build", str(ROOT), "--config", str(out / "student_config.yml"),
+            "--path-output", str(out)]
+    env = {**os.environ, "LATEXOPTS": "-interaction=nonstopmode -halt-on-error"}
+    logs = ""
+    for extra in (["--builder", "pdflatex"], ["-W", "--builder", "html"]):
+        proc = subprocess.run([*base, *extra], cwd=ROOT, capture_output=True, text=True,
+                              env=env, stdin=subprocess.DEVNULL, timeout=1800)
+        if proc.returncode != 0:
+            pytest.fail(f"student edition {extra[-1]} build failed:\n{proc.stdout[-4000:]}\n"
+                        f"{proc.stderr[-3000:]}")
+        logs += proc.stdout + proc.stderr
+    return out / "_build" / "latex" / "decel.pdf", logs
+
+
+@pytest.mark.pdf
+def test_student_pdf_holds_the_exercises_and_no_solution(student_pdf, student_html):
+    pdf, logs = student_pdf
+    assert not EXECUTING.findall(logs), "the student PDF build executed notebooks"
+    text = _fold(subprocess.run(["pdftotext", "-enc", "UTF-8", str(pdf), "-"],
+                                capture_output=True, text=True, check=True,
+                                timeout=120).stdout)
+    sols, titles = _snippets()
+    leaked = [x for x in sols if len(_fold(x)) >= 25 and _fold(x) in text]
+    assert not leaked, f"solution text in the student PDF: {leaked[:5]}"
+    missing = [t for t in titles if _fold(t) not in text]
+    assert not missing, f"exercises missing from the student PDF: {missing[:5]}"
+    assert "student edition" in text
+    landing = (student_html / "book" / "intro.html").read_text(encoding="utf8")
+    links = re.findall(r'<p class="decel-pdf-edition"><a [^>]*href="([^"]+)"', landing)
+    assert links, "the student edition's landing page does not link its PDF"
+    assert (student_html / "book" / links[0]).resolve().read_bytes() == pdf.read_bytes()

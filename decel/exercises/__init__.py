@@ -2,8 +2,9 @@
 
 Each chapter module of this package defines ``EXERCISES``, a dict ``id -> Exercise``; the
 book's registry (:mod:`decel.chapters`) names each chapter's module, and
-:func:`chapter_modules` gives them in the book's order. An exercise's answer is *computed* by ``decel`` when a student
-checks a value, so no answer is written in the book's sources, student edition included.
+:func:`chapter_modules` gives them in the book's order. An exercise's answer is *computed*
+by ``decel`` when a student checks a value, so no answer is written in the book's sources,
+student edition included.
 """
 
 from __future__ import annotations
