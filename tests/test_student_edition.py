@@ -202,8 +202,8 @@ def _index_terms(folder: Path) -> set[str]:
     return set(data["terms"]) | set(data.get("titleterms", {}))
 
 
-def _words(text: str) -> set[str]:
-    return set(re.findall(r"[a-z]{6,}", text.lower()))
+def _words(text: str, shortest: int = 2) -> set[str]:
+    return set(re.findall(rf"[a-z]{{{shortest},}}", text.lower()))
 
 
 @pytest.mark.book
@@ -213,9 +213,10 @@ def test_search_index_holds_no_word_found_only_in_solutions(html_dir, student_ht
     everything, outside = set(), set()
     for page in BUILD_BOOK.toc_notebooks():
         nb = json.loads(page.read_text(encoding="utf8"))
-        everything |= _words(_notebook_text(nb))
+        everything |= _words(_notebook_text(nb), shortest=6)  # distinctive words
         outside |= _words(_notebook_text(STUDENT_TOOL.student_notebook(nb)))
-    for page in (ROOT / "book").glob("*.md"):
+    # the Markdown pages and the bibliography (rendered on the pages that cite it)
+    for page in [*(ROOT / "book").glob("*.md"), ROOT / "references.bib"]:
         outside |= _words(page.read_text(encoding="utf8"))
     stem = SearchEnglish({}).stem
     only_solutions = {stem(w) for w in everything - outside} - {stem(w) for w in outside}
@@ -229,7 +230,8 @@ def test_search_index_holds_no_word_found_only_in_solutions(html_dir, student_ht
 
 def _dead_links(folder: Path) -> list[str]:
     dead = []
-    for page in folder.rglob("*.html"):
+    # the pages (the theme's Jinja templates under _static/ are not pages)
+    for page in (p for p in folder.rglob("*.html") if "_static" not in p.parts):
         for link in re.findall(r"""(?:href|src)=["']([^"'#?]+)""", page.read_text("utf8")):
             if re.match(r"[a-z][a-z0-9+.-]*:|//", link, flags=re.IGNORECASE):
                 continue  # mailto:, data:, an absolute URL: not a file of the edition
@@ -239,9 +241,12 @@ def _dead_links(folder: Path) -> list[str]:
 
 
 @pytest.mark.book
-def test_every_link_of_the_student_edition_resolves(student_html):
+def test_every_link_of_the_student_edition_resolves(student_html, html_dir):
     dead = _dead_links(student_html)
     assert not dead, f"dead links in the student edition: {dead[:10]}"
+    # the detector: the main edition, before the book command places the student edition
+    # beside it, has exactly one dead link, the instructors' page's to that edition
+    assert _dead_links(html_dir) == ["book/instructors.html -> ../student/index.html"]
 
 
 @pytest.mark.book
