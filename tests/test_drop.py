@@ -19,6 +19,7 @@ from scipy.integrate import solve_ivp
 
 import decel
 from decel import contact, springs
+from decel.design import Problem, evaluate
 from decel.model.energy import DISSIPATION_INDEX, DISSIPATION_KEYS
 from decel.model.equations import N_STATE, VARIANTS, forces, rhs
 from decel.model.params import UNITS, DropParams
@@ -605,3 +606,28 @@ def test_budget_closes_across_consecutive_off_ground_segments(engine):
     assert kinds[i + 1] == "wall"  # the wall strike splits the off-the-ground stretch
     assert np.max(np.abs(r.energy["residual"])) < 1e-5 * r.energy["total"][0]
     assert np.all(np.diff(r.energy["release"]) >= 0.0)
+
+
+@pytest.mark.parametrize("k", [10.0, 50.0])
+def test_a_start_with_the_payload_inside_the_wall_is_refused(k):
+    """Issue 19: with soft springs the payload's equilibrium lies outside the rattle space; the
+    consistent variant would start it inside the wall (the wall never acts). A ValueError
+    naming the suspension's inputs, the start and the clearance, in simulate and in sweep."""
+    p = decel.presets["energy-balance"].replace(k=k)
+    z0 = decel.solvers.drop.initial_state(p)[2]
+    assert abs(z0) >= p.clearance
+    with pytest.raises(ValueError, match=rf"k \[N/m\] = {k:g}.*outside the rattle space"):
+        simulate(p, t_end=0.05)
+    with pytest.raises(ValueError, match=r"point 1 \(and 0 more\) of 2: k \[N/m\]"):
+        decel.sweep(decel.presets["energy-balance"], over={"k": [1200.0, k]}, t_end=0.05)
+    assert simulate(p, t_end=0.05, variant="paper").status == "success"  # no wall there
+    unloaded = p.replace(payload_start="unloaded")  # z(0) = 0: inside the rattle space
+    assert simulate(unloaded, t_end=0.05).status == "success"
+
+
+def test_an_inadmissible_start_is_an_infeasible_design():
+    prob = Problem(base=decel.presets["energy-balance"], variables={"k": (5.0, 5000.0)},
+                   heights=(1.0, 2.0))
+    e = evaluate(prob, [[10.0], [1200.0]])
+    assert not e.ok[0] and not e.feasible[0] and np.isinf(e.peak_g[0])
+    assert e.ok[1] and np.isfinite(e.peak_g[1])

@@ -25,7 +25,7 @@ from decel.analysis.phases import largest_penetration
 from decel.constants import G
 from decel.design.problem import Problem, scenario_drops
 from decel.model.params import DropParams
-from decel.solvers.drop import SolverError, simulate
+from decel.solvers.drop import SolverError, initial_state, simulate
 from decel.solvers.sweeps import sweep_points
 
 __all__ = ["optimize", "Design", "ParetoPoint", "evaluate", "Evaluation", "NoFeasibleDesign",
@@ -114,13 +114,23 @@ def evaluate(problem: Problem, values: np.ndarray) -> Evaluation:
     drops = []
     for row in values:
         drops += scenario_drops(problem, problem.design(dict(zip(problem.names, row))))
-    s = sweep_points(drops, t_end=problem.t_end)
+    # a design whose payload would start inside the wall (its equilibrium outside the rattle
+    # space: simulate refuses such a drop) is not run, and not feasible
+    starts = np.array([not d.payload or abs(initial_state(d)[2]) < d.clearance for d in drops])
+    status = np.full(len(drops), "inadmissible start", dtype=object)
+    peak, lowest, struck = (np.full(len(drops), np.nan) for _ in range(3))
+    if starts.any():
+        s = sweep_points([d for d, ok in zip(drops, starts) if ok], t_end=problem.t_end)
+        status[starts] = np.asarray(s.status)
+        peak[starts] = np.asarray(s.peak_payload_acceleration) / G
+        lowest[starts] = np.asarray(s.lowest_z)
+        struck[starts] = np.asarray(s.wall_strikes)
     shape = (n, ns)
-    status = np.asarray(s.status).reshape(shape)
+    status = status.reshape(shape)
     ok = np.all(status == "success", axis=1)
-    peak = (np.asarray(s.peak_payload_acceleration) / G).reshape(shape)
-    rattle = (-np.asarray(s.lowest_z)).reshape(shape)
-    strikes = np.asarray(s.wall_strikes).reshape(shape).sum(axis=1)
+    peak = peak.reshape(shape)
+    rattle = (-lowest).reshape(shape)
+    strikes = np.where(np.isnan(struck), 0.0, struck).reshape(shape).sum(axis=1)
     peak_g = np.where(ok, np.max(np.where(status == "success", peak, np.inf), axis=1), np.inf)
     rattle_max = np.where(ok, np.max(rattle, axis=1), np.inf)
     # no strike, and the payload never below the rattle space (a grazing crossing can fall

@@ -37,7 +37,7 @@ from decel.solvers.stepper import SolverError, integrate_segment
 from decel.springs import equilibrium
 
 __all__ = ["simulate", "DropResult", "Segment", "Event", "SolverError", "initial_state",
-           "ENGINES"]
+           "check_start", "ENGINES"]
 
 ENGINES = ("compiled", "reference")  # the two paths of simulate [-]
 _SAMPLE_CAPACITY = 4096  # first size of the compiled path's sample buffers (grown as needed)
@@ -195,6 +195,37 @@ def initial_state(p: DropParams) -> list[float]:
     return [p.L0 + p.gap, -p.V0, z0, 0.0] + [0.0] * (N_STATE - 4)
 
 
+def check_start(p: DropParams, variant: str, z0: float) -> None:
+    """Refuse a drop that would start inadmissible in the ``"consistent"`` variant.
+
+    The payload starts at ``z0`` (its static equilibrium, :func:`initial_state`); when that
+    lies outside the rattle space (``|z0| >= p.clearance``) the drop would start with the
+    payload inside the container's wall, where the wall law cannot push it back. The
+    ``"paper"`` variant has no wall, so any start is its own.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+    variant : str
+        ``"consistent"`` or ``"paper"``.
+    z0 : float
+        The payload's starting position [m].
+
+    Raises
+    ------
+    ValueError
+        Naming the suspension's inputs, ``z0`` and the clearance.
+    """
+    if variant == "consistent" and p.payload and abs(z0) >= p.clearance:
+        raise ValueError(
+            f"k [N/m] = {p.k:g}, m [kg] = {p.m:g}, l0 [m] = {p.l0:g}, l1 [m] = {p.l1:g}: the "
+            f"payload's static equilibrium z = {z0:.6g} m lies outside the rattle space "
+            f"(|z| < clearance = {p.clearance:.6g} m, L0 - h_wall - payload_height / 2): the "
+            "drop would start with the payload inside the container's wall; stiffen the "
+            "springs or lighten the payload")
+
+
 @lru_cache(maxsize=4096)
 def _equilibrium(k: float, m: float, l0: float, l1: float, g: float) -> float:
     """:func:`decel.springs.equilibrium` [m], memoized: a design grid repeats its springs."""
@@ -242,7 +273,8 @@ def simulate(
     Raises
     ------
     ValueError
-        Bad arguments.
+        Bad arguments, or a drop that would start inadmissible (:func:`check_start`: the
+        payload's equilibrium outside the rattle space, in the consistent variant).
     SolverError
         The integration failed (the message gives the time and the reason).
 
@@ -260,6 +292,7 @@ def simulate(
     rtol = v.in_range("rtol", rtol, *RTOL_RANGE, "-")
     atol_rel = rtol if atol_scale is None else v.positive("atol_scale", atol_scale, "-")
     max_step = v.positive("max_step", max_step, "s") if max_step != math.inf else math.inf
+    check_start(params, variant, initial_state(params)[2])
     if engine == "compiled":
         return _simulate_compiled(params, t_end, variant, rtol, atol_rel, max_step)
     return _simulate_reference(params, t_end, variant, rtol, atol_rel, max_step)

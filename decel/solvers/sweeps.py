@@ -25,7 +25,7 @@ from decel.model.energy import DISSIPATION_KEYS, budget
 from decel.model.equations import N_STATE, VARIANTS
 from decel.model.params import UNITS, DropParams
 from decel.solvers import kernel
-from decel.solvers.drop import initial_state
+from decel.solvers.drop import check_start, initial_state
 from decel.solvers.settings import (
     PARAM_FIELDS,
     RTOL_DEFAULT,
@@ -379,6 +379,17 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         raise ValueError(f"executor = {executor!r}: must be a concurrent.futures.Executor")
     n = len(points)
     pars, y0s, atols = _lane_inputs(points, atol_rel)
+    if variant == "consistent":  # no drop may start with its payload inside the wall
+        col = {name: pars[:, i] for i, name in enumerate(PARAM_FIELDS)}
+        clearance = col["L0"] - col["h_wall"] - 0.5 * col["payload_height"]
+        outside = np.flatnonzero((col["payload"] != 0.0) & (np.abs(y0s[:, 2]) >= clearance))
+        if outside.size:
+            first = int(outside[0])
+            try:
+                check_start(points[first], variant, float(y0s[first, 2]))
+            except ValueError as err:
+                raise ValueError(f"point {first} (and {outside.size - 1} more) of {n}: "
+                                 f"{err}") from None
     paper = variant == "paper"
     args = (paper, t_end, rtol, math.inf, te)
     if executor is None:
