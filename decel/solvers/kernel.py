@@ -18,12 +18,22 @@ Contract (shared with the reference through :mod:`decel.solvers.settings`):
 - constants: :data:`decel.solvers.settings.SETTINGS`.
 
 Everything is compiled on first use and cached on disk (``cache=True``), so a fresh process
-loads it in well under a second; ``python -m decel.bench`` reports cold and warm times.
+loads it in well under a second; ``python -m decel.bench`` reports cold and warm times. Where
+numba finds no writable cache folder (a read-only install, with neither the package's
+``__pycache__`` nor ``NUMBA_CACHE_DIR`` nor the user's cache folder writable) the kernel is
+compiled in memory on first use in each process instead, with one warning that says so.
+
+Threads and processes: :func:`run_many` spreads the drops over the cores (numba's threading
+layer); :func:`run_many_serial` runs them one after the other, for the workers of an
+executor (``decel.sweep(..., executor=...)``), which bring their own parallelism. A process
+forked after a parallel kernel ran cannot use GNU OpenMP again, but it can run the serial
+kernel, so a fork-based process pool works after local sweeps.
 """
 
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 from numba import njit, prange
@@ -71,9 +81,30 @@ from decel.solvers.stepper import (
     SAFETY,
 )
 
-__all__ = ["run_drop", "run_many", "sample_forces", "refine_peaks", "sample_budget",
-           "fill_release",
-           "synchronism_of", "forces", "N_OUT_SCALARS"]
+__all__ = ["run_drop", "run_many", "run_many_serial", "sample_forces", "refine_peaks",
+           "sample_budget", "fill_release", "synchronism_of", "forces", "N_OUT_SCALARS"]
+
+_NO_CACHE_WARNED = []  # one warning per process when no cache folder can be written
+
+
+def _jit(**options):
+    """``numba.njit(cache=True, **options)`` where numba can write its cache, else
+    ``numba.njit(**options)`` (compiled in memory on first use), with one warning."""
+    def decorate(fn):
+        try:
+            return njit(cache=True, **options)(fn)
+        except RuntimeError as err:
+            if "no locator available" not in str(err):
+                raise
+            if not _NO_CACHE_WARNED:
+                _NO_CACHE_WARNED.append(True)
+                warnings.warn(f"decel: numba finds no writable cache folder for {__file__}; "
+                              "the drop engine is compiled in memory on first use in each "
+                              "process (set NUMBA_CACHE_DIR to a writable folder to keep it)",
+                              RuntimeWarning, stacklevel=2)
+            return njit(**options)(fn)
+    return decorate
+
 
 _N = 14  # state length [-] (decel.model.equations.N_STATE)
 _NG = 12  # guard kinds [-]
@@ -113,12 +144,12 @@ N_OUT_SCALARS = 16
 
 
 # ----------------------------------------------------------------------------- the model
-@njit(cache=True)
+@_jit()
 def _sgn(x):
     return 1 if x > 0.0 else -1
 
 
-@njit(cache=True)
+@_jit()
 def _wall(y, par, contact, wall):
     """``(force, damping, through_ground)`` of :func:`decel.model.equations.wall_force`."""
     if wall == 0 or par[I_payload] == 0.0:
@@ -137,7 +168,7 @@ def _wall(y, par, contact, wall):
     return -(par[I_k_wall] * d + damp), damp, False
 
 
-@njit(cache=True)
+@_jit()
 def _penetrations(y, par, contact):
     """``(d_bottom, d_bottom', d_top, d_top')`` [m, m/s] (the model's ``wall_penetration``)."""
     c = par[I_L0] - par[I_h_wall] - 0.5 * par[I_payload_height]
@@ -148,7 +179,7 @@ def _penetrations(y, par, contact):
     return e - c - y[2], e_dot - y[3], y[2] - c, y[3]
 
 
-@njit(cache=True)
+@_jit()
 def forces(y, par, contact, phase, sZ, sz, paper, grip, wall):
     """Forces and accelerations of one mode, compiled (:func:`decel.model.equations.forces`).
 
@@ -234,7 +265,7 @@ def forces(y, par, contact, phase, sZ, sz, paper, grip, wall):
     return Zdd, zdd, phi_Z, phi_z, elastic, f, N, 0.0, 0.0
 
 
-@njit(cache=True)
+@_jit()
 def _rhs(y, par, contact, phase, sZ, sz, paper, grip, wall, out):
     """:func:`decel.model.equations.rhs` into ``out``."""
     Zd, zd = y[1], y[3]
@@ -263,7 +294,7 @@ def _rhs(y, par, contact, phase, sZ, sz, paper, grip, wall, out):
 
 
 # ----------------------------------------------------------------------------- the stepper
-@njit(cache=True)
+@_jit()
 def _step(t, y, f0, h, par, contact, phase, sZ, sz, paper, grip, wall, K, ynew, err, tmp):
     """One Dormand-Prince step (:func:`decel.solvers.stepper.dp_step`): K[0] = f0 on entry;
     fills K[1..6], ``ynew`` and ``err``."""
@@ -284,7 +315,7 @@ def _step(t, y, f0, h, par, contact, phase, sZ, sz, paper, grip, wall, K, ynew, 
                       + _E[5] * K[5, j] + _E[6] * K[6, j])
 
 
-@njit(cache=True)
+@_jit()
 def _dense(y, K, h, s, out):
     """Dense-output state at fraction ``s`` of a step (:func:`decel.solvers.stepper.dp_dense`)."""
     w = np.empty(7)
@@ -296,7 +327,7 @@ def _dense(y, K, h, s, out):
 
 
 # ----------------------------------------------------------------------------- guards
-@njit(cache=True)
+@_jit()
 def _guard(kind, y, par, contact, phase, sZ, sz, paper, grip, wall):
     """Value of guard ``kind`` (:data:`decel.model.events.EVENT_TABLE`) at state ``y``."""
     if kind == _TOUCH:
@@ -328,7 +359,7 @@ def _guard(kind, y, par, contact, phase, sZ, sz, paper, grip, wall):
     return par[I_delta] - abs(fr[3])
 
 
-@njit(cache=True)
+@_jit()
 def _guard_list(par, contact, phase, sZ, sz, paper, grip, wall, kinds):
     """The guards of a mode, in the order of :meth:`decel.model.events.Switcher.guards`;
     returns their number (kinds written into ``kinds``)."""
@@ -361,13 +392,13 @@ def _guard_list(par, contact, phase, sZ, sz, paper, grip, wall, kinds):
     return n
 
 
-@njit(cache=True)
+@_jit()
 def _g_dense(kind, s, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
     _dense(y, K, h, s, tmp)
     return _guard(kind, tmp, par, contact, phase, sZ, sz, paper, grip, wall)
 
 
-@njit(cache=True)
+@_jit()
 def _root(kind, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
     """Fraction of the step where the guard vanishes: :func:`decel.solvers.stepper._root`
     with scipy's ``brentq`` (xtol 1e-15, rtol 4 eps), step for step."""
@@ -419,7 +450,7 @@ def _root(kind, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp
 
 
 # ----------------------------------------------------------------------------- switches
-@njit(cache=True)
+@_jit()
 def _container_turn(y, par, contact, phase, sZ, sz, paper, grip, wall):
     if contact and grip and par[I_Delta] > 0.0:
         held = forces(y, par, contact, phase, 0, sz, paper, grip, wall)[2]
@@ -428,7 +459,7 @@ def _container_turn(y, par, contact, phase, sZ, sz, paper, grip, wall):
     return _sgn(acc) if acc != 0.0 else -sZ
 
 
-@njit(cache=True)
+@_jit()
 def _payload_turn(y, par, contact, phase, sZ, sz, paper, grip, wall):
     if par[I_payload] == 0.0:
         return 1
@@ -440,7 +471,7 @@ def _payload_turn(y, par, contact, phase, sZ, sz, paper, grip, wall):
 
 
 # ----------------------------------------------------------------------------- one segment
-@njit(cache=True)
+@_jit()
 def _error_norm(err, atol, rtol, y, ynew):
     acc = 0.0
     for j in range(_NERR):
@@ -449,7 +480,7 @@ def _error_norm(err, atol, rtol, y, ynew):
     return math.sqrt(acc / _NERR)
 
 
-@njit(cache=True)
+@_jit()
 def _to_event(t, y, f, t_hit, rtol, atol, max_step, par, contact, phase, sZ, sz, paper, grip,
               wall, work):
     """Error-controlled steps from ``(t, y)`` to ``t_hit`` without guards (the sub-segment of
@@ -493,7 +524,7 @@ def _to_event(t, y, f, t_hit, rtol, atol, max_step, par, contact, phase, sZ, sz,
 
 
 # ----------------------------------------------------------------------------- one drop
-@njit(cache=True)
+@_jit()
 def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of, seg_t,
              seg_mode, ev_t, ev_kind, ev_speed, series, counts):
     """Integrate one drop; the samples, segments, events and series go into the arrays given.
@@ -761,7 +792,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
 
 
 # ----------------------------------------------------------------------------- after the run
-@njit(cache=True)
+@_jit()
 def sample_forces(par, paper, ys, seg_of, seg_mode, n):
     """``Z''``, ``z''`` [m/s^2], the elastic contact force [N] and the shell phase (0 in
     flight) at the first ``n`` samples, each in the mode of its segment.
@@ -814,7 +845,7 @@ def sample_forces(par, paper, ys, seg_of, seg_mode, n):
     return Zdd, zdd, fc, ph, gf, wf
 
 
-@njit(cache=True)
+@_jit()
 def _refine_window(par, paper, t0, y0, t1, md, payload):
     """:func:`decel.solvers.peaks.refine_window` (``-inf`` for an empty step)."""
     if t1 <= t0:
@@ -847,7 +878,7 @@ def _refine_window(par, paper, t0, y0, t1, md, payload):
     return peak
 
 
-@njit(cache=True)
+@_jit()
 def _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, a, payload):
     """:func:`decel.solvers.peaks.refine_peak` on the first ``n`` samples of ``a``."""
     amax = -math.inf
@@ -870,7 +901,7 @@ def _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, a, payload):
     return best
 
 
-@njit(cache=True)
+@_jit()
 def refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc):
     """Refined peaks ``(max |Z''|, max |Z'' + z''|)`` [m/s^2] of one drop's samples.
 
@@ -907,7 +938,7 @@ def refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc):
             _refined_peak(par, paper, ts, ys, seg_of, seg_mode, n, acc, True))
 
 
-@njit(cache=True)
+@_jit()
 def _shell_energy(Z, par):
     """Shell energy [J] of the geometric deflection at height ``Z`` [m]
     (:func:`decel.model.energy.shell_energy`)."""
@@ -921,7 +952,7 @@ def _shell_energy(Z, par):
     return u1
 
 
-@njit(cache=True)
+@_jit()
 def fill_release(par, ys, seg_of, seg_mode, n):
     """Write ``D_release`` [J] into ``ys[:n, 13]`` from the samples
     (:func:`decel.model.energy.release_losses`).
@@ -955,7 +986,7 @@ def fill_release(par, ys, seg_of, seg_mode, n):
             ys[i, 13] = base
 
 
-@njit(cache=True)
+@_jit()
 def _total_energy(y, par, paper):
     """Kinetic + gravity + springs + shell energy [J] (:func:`decel.model.energy.budget`)."""
     Z, Zd, z, zd = y[0], y[1], y[2], y[3]
@@ -987,7 +1018,7 @@ def _total_energy(y, par, paper):
     return kin + grav + springs + shell + wall
 
 
-@njit(cache=True)
+@_jit()
 def sample_budget(par, paper, ys, n):
     """``(e0, closure)`` [J]: the initial total energy and the largest ``|residual|`` of the
     budget over the first ``n`` samples.
@@ -1023,7 +1054,7 @@ def sample_budget(par, paper, ys, n):
     return e0, worst
 
 
-@njit(cache=True)
+@_jit()
 def synchronism_of(ts, ys, n):
     """``(T, value)`` of :class:`decel.model.synchrony.SyncTracker` (NaN if incomplete).
 
@@ -1062,7 +1093,7 @@ def synchronism_of(ts, ys, n):
     return math.nan, math.nan
 
 
-@njit(cache=True)
+@_jit()
 def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, out, yend):
     """One drop of :func:`run_many` with sample buffers of ``cap`` (grown until they fit)."""
     while True:
@@ -1116,7 +1147,7 @@ def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, 
     yend[:] = ys[n - 1]
 
 
-@njit(cache=True, parallel=True)
+@_jit(parallel=True)
 def run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
     """Many drops, one per row of ``pars`` (and of ``y0s``, ``atols``), spread over the cores.
 
@@ -1164,11 +1195,27 @@ def run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
         Shape ``(n, 4, len(t_eval))``: ``Z`` [m], ``z`` [m], ``Z''`` [m/s^2] and
         ``Z'' + z''`` [m/s^2] at ``t_eval``; NaN after a failed drop's failure time.
     """
-    n = pars.shape[0]
-    out = np.empty((n, N_OUT_SCALARS))
-    yend = np.empty((n, _N))
-    series = np.full((n, 4, t_eval.shape[0]), math.nan)
-    for i in prange(n):
+    out, yend, series = _many_outputs(pars.shape[0], t_eval.shape[0])
+    for i in prange(pars.shape[0]):
         _one_lane(pars[i], y0s[i], paper, t_end, rtol, atols[i], max_step, t_eval, cap,
                   series[i], out[i], yend[i])
     return out, yend, series
+
+
+@_jit()
+def run_many_serial(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
+    """:func:`run_many` on one thread: the same drops, one after the other, the same
+    arguments and results; for an executor's workers (no threading layer is used, so it
+    runs in a process forked after a parallel kernel, and in many threads at once)."""
+    out, yend, series = _many_outputs(pars.shape[0], t_eval.shape[0])
+    for i in range(pars.shape[0]):
+        _one_lane(pars[i], y0s[i], paper, t_end, rtol, atols[i], max_step, t_eval, cap,
+                  series[i], out[i], yend[i])
+    return out, yend, series
+
+
+@_jit()
+def _many_outputs(n, n_eval):
+    """The result arrays of :func:`run_many` for ``n`` drops and ``n_eval`` sample times."""
+    return (np.empty((n, N_OUT_SCALARS)), np.empty((n, _N)),
+            np.full((n, 4, n_eval), math.nan))

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass, fields
@@ -228,9 +229,29 @@ def _lane_inputs(points, atol_rel):
 
 
 def _run_chunk(pars, y0s, atols, paper, t_end, rtol, max_step, t_eval):
-    """One chunk of drops on the compiled kernel (the task an executor runs)."""
-    return kernel.run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval,
-                           _SAMPLE_CAPACITY)
+    """One chunk of drops on the serial compiled kernel (the task an executor runs: the
+    executor's workers are the parallelism; no threading layer is touched, so a worker
+    forked after a local sweep, or one of many threads, runs it safely)."""
+    return kernel.run_many_serial(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval,
+                                  _SAMPLE_CAPACITY)
+
+
+#: one local (multi-threaded) sweep at a time per process: numba's ``workqueue`` threading
+#: layer aborts when two threads enter a parallel kernel at once, and each sweep already
+#: uses every core
+_LOCAL = threading.Lock()
+
+
+def _run_local(pars, y0s, atols, paper, t_end, rtol, max_step, t_eval, workers):
+    """All drops on the parallel compiled kernel, over ``workers`` threads (None: all)."""
+    with _LOCAL:
+        threads = numba.get_num_threads()
+        numba.set_num_threads(min(workers or threads, numba.config.NUMBA_NUM_THREADS))
+        try:
+            return kernel.run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval,
+                                   _SAMPLE_CAPACITY)
+        finally:
+            numba.set_num_threads(threads)
 
 
 def sweep(
@@ -270,8 +291,12 @@ def sweep(
         Threads of the local compiled engine [-] (default: numba's, all cores); with an
         ``executor``, the chunks are sized for this many workers.
     executor : concurrent.futures.Executor, optional
-        Any ``concurrent.futures.Executor`` (a process pool, a Dask client's
+        Any ``concurrent.futures.Executor`` (a process pool, a thread pool, a Dask client's
         ``get_executor()``): the drops go to it in chunks of at most 2048; default local.
+        It works also after local sweeps: each task runs the serial kernel
+        (:func:`decel.solvers.kernel.run_many_serial`), which a process forked after a
+        local sweep (which started GNU OpenMP) can run. Local sweeps called from several
+        threads at once run one at a time (each already uses every core).
 
     Returns
     -------
@@ -393,12 +418,7 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
     paper = variant == "paper"
     args = (paper, t_end, rtol, math.inf, te)
     if executor is None:
-        threads = numba.get_num_threads()
-        numba.set_num_threads(min(workers or threads, numba.config.NUMBA_NUM_THREADS))
-        try:
-            out, yend, ser = _run_chunk(pars, y0s, atols, *args)
-        finally:
-            numba.set_num_threads(threads)
+        out, yend, ser = _run_local(pars, y0s, atols, *args, workers)
     else:
         size = max(1, min(_CHUNK, -(-n // (4 * (workers or 1)))))
         bounds = [(i, min(i + size, n)) for i in range(0, n, size)]
