@@ -64,6 +64,11 @@ EVENT_TABLE: tuple[EventRow, ...] = (
 #: a ``release`` found within this fraction of L0 of zero deflection is the plain ``lift`` it
 #: coincides with (both guards vanish at e = 0 when the ground's damping vanishes) [-]
 LIFT_DEFLECTION = 1e-12
+#: a ``regrip`` whose container moves slower than this fraction of ``V0`` happens at rest:
+#: it is a turn as well (stick or slide by the holding force, ``Switcher.container_turn``),
+#: since the direction of the friction at the regrip is not given by a velocity of ~1e-16
+#: m/s [-]
+REGRIP_AT_REST = 1e-6
 #: the event kinds, in the order of :data:`EVENT_TABLE`
 EVENT_KINDS = tuple(row.kind for row in EVENT_TABLE)
 
@@ -82,6 +87,29 @@ def sign(x: float) -> int:
         +1 or -1 [-].
     """
     return 1 if x > 0.0 else -1
+
+
+def direction(v: float, current: int) -> int:
+    """The sliding direction of velocity ``v``: its sign, or ``current`` when ``v`` is
+    exactly 0 (a turn has just set it to zero: the direction the turn chose holds).
+
+    Parameters
+    ----------
+    v : float
+        A velocity [m/s].
+    current : int
+        The mode's direction, +1 or -1 [-].
+
+    Returns
+    -------
+    int
+        +1 or -1 [-].
+    """
+    if v > 0.0:
+        return 1
+    if v < 0.0:
+        return -1
+    return current
 
 
 class Switcher:
@@ -209,7 +237,8 @@ class Switcher:
 
     def normal_if_gripping(self, y, mode: Mode) -> float:
         """Normal force [N] the ground would exert at ``y`` if it pushed (the guard of
-        ``regrip``), with the sign terms taken from the current velocity.
+        ``regrip``), with the sign terms taken from the current velocity (its direction,
+        :func:`direction`).
 
         Parameters
         ----------
@@ -223,7 +252,8 @@ class Switcher:
         float
             ``C_el - A Zd - B Zd|Zd| - Delta sign(Zd)`` at the geometric deflection [N].
         """
-        return forces(y, self.p, mode._replace(grip=True, sZ=sign(y[1])), self.variant).ground
+        sZ = direction(y[1], mode.sZ)
+        return forces(y, self.p, mode._replace(grip=True, sZ=sZ), self.variant).ground
 
     def switch(self, kind: str, y, mode: Mode) -> Mode | None:
         """The mode after event ``kind`` at state ``y`` (changed in place where a velocity is
@@ -251,9 +281,13 @@ class Switcher:
         if kind == "release":
             if self.p.L0 - y[0] <= LIFT_DEFLECTION * self.p.L0:  # at e = 0: a plain lift
                 return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
-            return mode._replace(grip=False, sZ=sign(y[1]))
+            return mode._replace(grip=False, sZ=direction(y[1], mode.sZ))
         if kind == "regrip":
-            return mode._replace(grip=True, sZ=sign(y[1]))
+            gripping = mode._replace(grip=True)
+            if abs(y[1]) <= REGRIP_AT_REST * self.p.V0:  # at rest: a turn as well
+                y[1] = 0.0
+                return gripping._replace(sZ=self.container_turn(y, gripping))
+            return gripping._replace(sZ=direction(y[1], mode.sZ))
         if kind == "wall":
             db, _, dt, _ = wall_penetration(y, self.p, mode.contact)
             return mode._replace(wall=-1 if abs(db) <= abs(dt) else 1)

@@ -30,6 +30,8 @@ from decel.solvers.settings import (
     SETTINGS,
     EventKind,
     Status,
+    guard_family,
+    guard_scale,
     param_array,
     tolerance_scale,
 )
@@ -312,7 +314,10 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
     # starts with a step of rtol * 0.1 s (steps then grow up to 10x each; measured in
     # tests/test_drop.py: the energy drift falls from ~450 rtol to ~25 rtol).
     h_touch = rtol * SETTINGS.touch_time
+    weight = (p.M + (p.m if p.payload else 0.0)) * p.g  # the scale of force guards [N]
+    band = SETTINGS.guard_band * rtol  # guards on their boundary, per unit of scale [-]
     t, h = 0.0, (h_touch if contact else None)
+    prev = None  # the event that started the current segment (an EventKind)
     ts: list[float] = []
     ys: list[list[float]] = []
     seg_of: list[int] = []
@@ -327,13 +332,17 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
             lambda tt, yy, mode=mode: rhs(tt, yy, p, mode, variant), t, y, t_end, rtol=rtol,
             atol=atol_v, guards=[g for _, g in named], h0=h, max_step=max_step,
             n_err=SETTINGS.error_components,
+            fire_below=[band * guard_scale(EventKind.from_label(kind), p.L0, p.V0, weight)
+                        for kind, _ in named],
+            boundary=[prev is not None and guard_family(EventKind.from_label(kind))
+                      == guard_family(prev) for kind, _ in named],
         )
         nfev += seg.nfev
         nsteps += seg.nsteps
         ts.extend(seg.ts)
         ys.extend(seg.ys)
         seg_of.extend([len(segments)] * len(seg.ts))
-        t_new = seg.ts[-1]
+        t_new = seg.ts[-1] if seg.ts else t  # no samples: violated at its start
         segments.append(Segment(t, t_new, mode))
         zero_run = zero_run + 1 if t_new == t else 0
         if zero_run > SETTINGS.max_zero_segments:
@@ -341,7 +350,7 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
         if seg.fired is None:
             break
         kind = named[seg.fired][0]
-        y = list(seg.ys[-1])
+        y = list(seg.ys[-1]) if seg.ys else y
         new = sw.switch(kind, y, mode)
         if kind == "release" and new is not None and not new.contact:
             kind = "lift"  # a release at zero deflection is the lift it coincides with
@@ -350,6 +359,7 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
             raise SolverError(f"t = {t_new:.9g} s: {Status.bottomed_out.message} "
                               f"(L0 = {p.L0:g} m)")
         events.append(Event(t_new, kind, _strike_speed(p, y, mode) if kind == "wall" else None))
+        prev = EventKind.from_label(kind)
         t, h = t_new, seg.h
         if kind == "touch":
             h = min(h, h_touch)

@@ -38,13 +38,14 @@ import warnings
 import numpy as np
 from numba import njit, prange
 
-from decel.model.events import LIFT_DEFLECTION
+from decel.model.events import LIFT_DEFLECTION, REGRIP_AT_REST
 from decel.solvers.settings import (
     I_A,
     I_B,
     I_K,
     I_L0,
     I_M,
+    I_V0,
     SETTINGS,
     EventKind,
     I_a,
@@ -67,6 +68,8 @@ from decel.solvers.settings import (
     I_payload,
     I_payload_height,
     Status,
+    guard_family,
+    guard_scale,
 )
 from decel.solvers.stepper import (
     DP_A,
@@ -130,6 +133,9 @@ _ROOT_XTOL = SETTINGS.root_xtol
 _TOUCH_TIME = SETTINGS.touch_time
 _NERR = SETTINGS.error_components
 _LIFT_DEFLECTION = LIFT_DEFLECTION
+_GUARD_BAND = SETTINGS.guard_band
+_DIP_ITERS = SETTINGS.dip_iterations
+_GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio [-]
 _ROOT_RTOL = 4.0 * np.finfo(float).eps
 _A = np.zeros((7, 6))
 for _i, _row in enumerate(DP_A):
@@ -147,6 +153,17 @@ N_OUT_SCALARS = 16
 @_jit()
 def _sgn(x):
     return 1 if x > 0.0 else -1
+
+
+@_jit()
+def _direction(v, current):
+    """The sliding direction of velocity ``v``: its sign, or ``current`` when ``v`` is
+    exactly 0 (a turn has just set it to zero: the direction the turn chose holds)."""
+    if v > 0.0:
+        return 1
+    if v < 0.0:
+        return -1
+    return current
 
 
 @_jit()
@@ -350,7 +367,8 @@ def _guard(kind, y, par, contact, phase, sZ, sz, paper, grip, wall):
         pen = _penetrations(y, par, contact)
         return pen[0] if wall < 0 else pen[2]
     if kind == _REGRIP:
-        return -forces(y, par, contact, phase, _sgn(y[1]), sz, paper, True, wall)[6]
+        return -forces(y, par, contact, phase, _direction(y[1], sZ), sz, paper, True,
+                       wall)[6]
     fr = forces(y, par, contact, phase, sZ, sz, paper, grip, wall)
     if kind == _RELEASE:
         return fr[6]
@@ -393,24 +411,26 @@ def _guard_list(par, contact, phase, sZ, sz, paper, grip, wall, kinds):
 
 
 @_jit()
-def _g_dense(kind, s, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
+def _g_dense(kind, off, s, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
+    """Guard ``kind`` plus ``off`` at fraction ``s`` of a step, on its dense output."""
     _dense(y, K, h, s, tmp)
-    return _guard(kind, tmp, par, contact, phase, sZ, sz, paper, grip, wall)
+    return _guard(kind, tmp, par, contact, phase, sZ, sz, paper, grip, wall) + off
 
 
 @_jit()
-def _root(kind, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
-    """Fraction of the step where the guard vanishes: :func:`decel.solvers.stepper._root`
-    with scipy's ``brentq`` (xtol 1e-15, rtol 4 eps), step for step."""
+def _root(kind, off, g1, s1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
+    """Fraction of the step in ``[0, s1]`` where the guard plus ``off`` vanishes (``g1`` its
+    value at ``s1``, not positive): :func:`decel.solvers.stepper._root` with scipy's ``brentq``
+    (xtol 1e-15, rtol 4 eps), step for step."""
     if g1 == 0.0:
-        return 1.0
-    lo = _g_dense(kind, 0.0, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
+        return s1
+    lo = _g_dense(kind, off, 0.0, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
     if lo <= 0.0:
         return 0.0
-    hi = _g_dense(kind, 1.0, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
+    hi = _g_dense(kind, off, s1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
     if hi > 0.0:
-        return 1.0
-    xpre, xcur = 0.0, 1.0
+        return s1
+    xpre, xcur = 0.0, s1
     fpre, fcur = lo, hi
     xblk = fblk = spre = scur = 0.0
     for _ in range(_ROOT_ITERS):
@@ -445,8 +465,98 @@ def _root(kind, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp
             xcur += scur
         else:
             xcur += delta if sbis > 0.0 else -delta
-        fcur = _g_dense(kind, xcur, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
+        fcur = _g_dense(kind, off, xcur, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall,
+                        tmp)
     return xcur
+
+
+@_jit()
+def _dip(kind, off, g0, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
+    """The grazing check of one accepted step whose guard is positive at both ends.
+
+    The guard is evaluated at the step's midpoint on the dense output; when the parabola
+    through the three values (``g0``, midpoint, ``g1``) comes within its own curvature of
+    zero, the interpolant's minimum is searched by golden section. Returns the fraction of
+    the step at which the guard is not positive (the minimum found, or the midpoint), or -1
+    when it stays positive.
+    """
+    gm = _g_dense(kind, off, 0.5, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
+    if gm <= 0.0:
+        return 0.5
+    curv = 2.0 * (g0 - 2.0 * gm + g1)  # the parabola a s^2 + b s + c through the values
+    if curv <= 0.0:
+        return -1.0  # no interior minimum of the parabola
+    slope = -3.0 * g0 + 4.0 * gm - g1
+    s_min = -slope / (2.0 * curv)
+    if s_min <= 0.0 or s_min >= 1.0:
+        return -1.0
+    lowest = g0 - slope * slope / (4.0 * curv)
+    if lowest > 0.5 * curv:
+        return -1.0  # more than a curvature scale above zero: no crossing in this step
+    a, b = 0.0, 1.0
+    c = b - _GOLDEN * (b - a)
+    d = a + _GOLDEN * (b - a)
+    gc = _g_dense(kind, off, c, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
+    gd = _g_dense(kind, off, d, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
+    for _ in range(_DIP_ITERS):
+        if gc <= 0.0:
+            return c
+        if gd <= 0.0:
+            return d
+        if gc < gd:
+            b, d, gd = d, c, gc
+            c = b - _GOLDEN * (b - a)
+            gc = _g_dense(kind, off, c, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall,
+                          tmp)
+        else:
+            a, c, gc = c, d, gd
+            d = a + _GOLDEN * (b - a)
+            gd = _g_dense(kind, off, d, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall,
+                          tmp)
+    return c if gc <= 0.0 else (d if gd <= 0.0 else -1.0)
+
+
+_guard_scale = _jit()(guard_scale)
+_guard_family = _jit()(guard_family)
+
+
+@_jit()
+def _band(kind, par, rtol):
+    """How far below zero a guard at a segment's start is still on its boundary [its unit]:
+    ``guard_band rtol`` times its scale (the event that started the segment is located on
+    the dense output and reached by a true step, which differ by about the local error)."""
+    weight = (par[I_M] + (par[I_m] if par[I_payload] != 0.0 else 0.0)) * par[I_g]
+    return _GUARD_BAND * rtol * _guard_scale(kind, par[I_L0], par[I_V0],
+                                                              weight)
+
+
+@_jit()
+def _offsets(ng, kinds, g_start, par, rtol, prev_event, offs):
+    """``offs[i]``, the shift of guard ``i`` at a segment's start (``prev_event``: the event
+    that started it, -1 for none): a guard of its family that is not positive starts at
+    plus its band; any other guard in ``[-band, 0]`` is shifted by its band; else 0. A
+    guard so shifted is watched from the segment's start."""
+    for i in range(ng):
+        band = _band(kinds[i], par, rtol)
+        offs[i] = 0.0
+        if prev_event >= 0 and _guard_family(kinds[i]) == _guard_family(prev_event):
+            if g_start[i] <= 0.0:
+                offs[i] = band - g_start[i]
+        elif -band <= g_start[i] <= 0.0:
+            offs[i] = band
+
+
+@_jit()
+def _violated_at_start(ng, kinds, g_prev, par, rtol):
+    """Index of the guard most violated at a segment's start (below minus its band,
+    :func:`_band`; the largest violation relative to the band), or -1: the new mode does
+    not hold at all, so that event fires at once."""
+    worst, found = -1.0, -1
+    for i in range(ng):
+        rel = g_prev[i] / _band(kinds[i], par, rtol)
+        if rel < worst:
+            worst, found = rel, i
+    return found
 
 
 # ----------------------------------------------------------------------------- switches
@@ -598,6 +708,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     g_prev = np.zeros(_NG)
     g_new = np.zeros(_NG)
     armed = np.zeros(_NG, dtype=np.bool_)
+    offs = np.zeros(_NG)
     contact = par[I_gap] == 0.0
     phase, sZ, sz = 1, -1, 1
     grip, wall = True, 0
@@ -606,6 +717,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     t = 0.0
     h = h_touch if contact else -1.0
     n_s = n_g = n_e = 0
+    prev_event = -1  # the event that started the current segment
     nfev = nsteps = zero_run = 0
     ptr = 0
     if n_eval > 0:
@@ -639,17 +751,26 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
         h = min(h, max_step, t_end - t)
         for i in range(ng):
             g_prev[i] = _guard(kinds[i], y, par, contact, phase, sZ, sz, paper, grip, wall)
+        # a guard on its boundary (within the band below zero) is watched from the start,
+        # shifted by the band; one below the band fires at once (_violated_at_start)
+        _offsets(ng, kinds, g_prev, par, rtol, prev_event, offs)
+        for i in range(ng):
+            g_prev[i] += offs[i]
             armed[i] = g_prev[i] > 0.0
-        if n_s >= cap_s:
-            return _FULL, t
-        ts[n_s] = t
-        ys[n_s] = y
-        seg_of[n_s] = n_g
-        n_s += 1
-        fired = -1
+        # a guard already violated at the start fires there: the mode holds for no time,
+        # a zero-length segment that leaves no sample
+        violated = _violated_at_start(ng, kinds, g_prev, par, rtol)
+        fired = kinds[violated] if violated >= 0 else -1
+        if fired < 0:
+            if n_s >= cap_s:
+                return _FULL, t
+            ts[n_s] = t
+            ys[n_s] = y
+            seg_of[n_s] = n_g
+            n_s += 1
         seg_steps = 0
         rejected = False
-        while t < t_end:
+        while fired < 0 and t < t_end:
             if seg_steps >= _MAX_STEPS:
                 return _STEPS, t
             h = min(h, max_step)
@@ -674,14 +795,24 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             first = -1
             t_hit = math.inf
             for i in range(ng):
-                g_new[i] = _guard(kinds[i], ynew, par, contact, phase, sZ, sz, paper, grip, wall)
+                g_new[i] = _guard(kinds[i], ynew, par, contact, phase, sZ, sz, paper, grip,
+                                  wall) + offs[i]
             for i in range(ng):
-                if armed[i] and g_new[i] <= 0.0:
-                    s_hit = _root(kinds[i], g_new[i], y, K, h, par, contact, phase, sZ, sz,
-                                  paper, grip, wall, dtmp)
-                    if t + s_hit * h < t_hit:
-                        first = i
-                        t_hit = t + s_hit * h
+                if not armed[i]:
+                    continue
+                if g_new[i] <= 0.0:
+                    s_hit = _root(kinds[i], offs[i], g_new[i], 1.0, y, K, h, par, contact,
+                                  phase, sZ, sz, paper, grip, wall, dtmp)
+                else:  # positive at both ends: a dip below zero inside the step?
+                    s_neg = _dip(kinds[i], offs[i], g_prev[i], g_new[i], y, K, h, par, contact,
+                                 phase, sZ, sz, paper, grip, wall, dtmp)
+                    if s_neg < 0.0:
+                        continue
+                    s_hit = _root(kinds[i], offs[i], -1.0, s_neg, y, K, h, par, contact,
+                                  phase, sZ, sz, paper, grip, wall, dtmp)
+                if t + s_hit * h < t_hit:
+                    first = i
+                    t_hit = t + s_hit * h
             t1 = t_hit if first >= 0 else (t_end if last else t + h)
             while ptr < n_eval and t_eval[ptr] <= t1:
                 _dense(y, K, h, (t_eval[ptr] - t) / h, dtmp)
@@ -704,6 +835,9 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                 seg_steps += 1
                 break
             for i in range(ng):
+                if offs[i] != 0.0 and g_new[i] - offs[i] > 0.0:  # positive now: unshifted
+                    g_new[i] -= offs[i]
+                    offs[i] = 0.0
                 if g_new[i] > 0.0:
                     armed[i] = True
                 g_prev[i] = g_new[i]
@@ -720,7 +854,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
             h *= min(grow, 1.0) if rejected else grow
             rejected = False
-        if fired >= 0:
+        if fired >= 0 and violated < 0:
             if n_s >= cap_s:
                 return _FULL, t
             ts[n_s] = t
@@ -776,9 +910,14 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                 contact, phase, sZ, grip = False, 1, _sgn(y[1]), True
                 ev_kind[n_e - 1] = _LIFT
             else:
-                grip, sZ = False, _sgn(y[1])
+                grip, sZ = False, _direction(y[1], sZ)
         elif fired == _REGRIP:
-            grip, sZ = True, _sgn(y[1])
+            grip = True
+            if abs(y[1]) <= REGRIP_AT_REST * par[I_V0]:  # at rest: a turn as well
+                y[1] = 0.0
+                sZ = _container_turn(y, par, contact, phase, sZ, sz, paper, grip, wall)
+            else:
+                sZ = _direction(y[1], sZ)
         elif fired == _WALL:
             pen = _penetrations(y, par, contact)
             wall = -1 if abs(pen[0]) <= abs(pen[2]) else 1
@@ -787,6 +926,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             wall = 0
         if fired == _TOUCH:
             h = min(h, h_touch)
+        prev_event = ev_kind[n_e - 1]
     counts[0], counts[1], counts[2], counts[3], counts[4] = n_s, n_g, n_e, nfev, nsteps
     return _OK, t
 
@@ -1204,9 +1344,20 @@ def run_many(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
 
 @_jit()
 def run_many_serial(pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap):
-    """:func:`run_many` on one thread: the same drops, one after the other, the same
-    arguments and results; for an executor's workers (no threading layer is used, so it
-    runs in a process forked after a parallel kernel, and in many threads at once)."""
+    """:func:`run_many` on one thread: the same drops, one after the other; for an
+    executor's workers (no threading layer is used, so it runs in a process forked after a
+    parallel kernel, and in many threads at once).
+
+    Parameters
+    ----------
+    pars, y0s, paper, t_end, rtol, atols, max_step, t_eval, cap
+        As :func:`run_many` (SI units).
+
+    Returns
+    -------
+    out, yend, series : numpy.ndarray
+        As :func:`run_many`.
+    """
     out, yend, series = _many_outputs(pars.shape[0], t_eval.shape[0])
     for i in range(pars.shape[0]):
         _one_lane(pars[i], y0s[i], paper, t_end, rtol, atols[i], max_step, t_eval, cap,

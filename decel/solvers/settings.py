@@ -22,6 +22,7 @@ from decel.model.params import UNITS, DropParams
 from decel.model.synchrony import Z_RESOLUTION
 
 __all__ = ["PARAM_FIELDS", "param_array", "EventKind", "Status", "Settings", "SETTINGS",
+           "guard_scale", "guard_family",
            "tolerance_scale", "tolerance_scales", "RTOL_DEFAULT", "RTOL_RANGE"]
 
 #: the numeric fields of DropParams in declaration order, then the payload flag (1.0 / 0.0)
@@ -126,6 +127,11 @@ class EventKind(IntEnum):
         """The event's name in :data:`decel.model.events.EVENT_TABLE` [-]."""
         return EVENT_KINDS[self.value]
 
+    @classmethod
+    def from_label(cls, label: str) -> EventKind:
+        """The kind whose table name is ``label`` (``"Z-turn"`` -> ``EventKind.Z_turn``)."""
+        return cls(EVENT_KINDS.index(label))
+
 
 class Status(IntEnum):
     """How a drop ended: 0 is success, every other code is a failure with its message.
@@ -215,6 +221,20 @@ class Settings:
         channels, the coupling work and the synchronism integral (12); the wall and
         release losses are quadratures that ride on the steps (CVODES' ``errconQ`` off),
         so adding them left every step of the other drops unchanged [-].
+    guard_band : float
+        The band of a guard in multiples of ``rtol`` times its scale (:func:`guard_scale`):
+        at the start of a segment every guard is watched whatever its sign. A guard of the
+        family of the event that started the segment (:func:`guard_family`) sits on its
+        boundary: if it is not positive it is watched shifted to start at plus its band
+        (it fires if it falls by more than its band) until it has been positive. Any other
+        guard below minus its band fires at once (the new mode is already violated: a
+        friction force that flips at a turn can make the ground pull from the first
+        instant), one within the band is shifted by its band until positive. The event
+        that started a segment is located on the dense output and reached by a true step,
+        which differ by about the local error, about ``rtol`` times the scale [-].
+    dip_iterations : int
+        Golden-section iterations that look for a guard's minimum inside a step whose
+        ends are positive (the grazing check) [-].
     """
 
     touch_time: float = 0.1
@@ -229,10 +249,71 @@ class Settings:
     root_iterations: int = 100
     root_xtol: float = 1e-15
     error_components: int = 12
+    guard_band: float = 100.0
+    dip_iterations: int = 40
 
 
 #: the settings in force
 SETTINGS = Settings()
+
+#: guards measured in speeds [m/s] and in forces [N] (the others are lengths [m])
+_SPEED_GUARDS = (4, 6)  # Z_turn, z_turn
+_FORCE_GUARDS = (5, 7, 8, 9)  # Z_release, z_release, release, regrip
+
+
+#: the event kinds in families of one quantity each (touch and lift, the turns and
+#: releases of a body, release and regrip, wall and wall-off): the guards of the event that
+#: started a segment sit on their boundary there
+_FAMILIES = (0, 0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6)
+
+
+def guard_family(kind: int) -> int:
+    """The family of event ``kind`` (an :class:`EventKind` code): kinds of one family
+    watch one quantity from its two sides (``touch`` and ``lift``; ``release`` and
+    ``regrip``; ``Z-turn`` and ``Z-release``; ...) [-].
+
+    Parameters
+    ----------
+    kind : int
+        An :class:`EventKind` code [-].
+
+    Returns
+    -------
+    int
+        The family's number [-].
+    """
+    return _FAMILIES[kind]
+
+
+def guard_scale(kind: int, L0: float, V0: float, weight: float) -> float:
+    """The scale of guard ``kind`` (an :class:`EventKind` code) in its own unit.
+
+    Plain arithmetic on floats, so that the compiled kernel compiles this same function.
+
+    Parameters
+    ----------
+    kind : int
+        The guard's :class:`EventKind` code [-].
+    L0 : float
+        Undeformed height of the container's centre [m]: the scale of length guards.
+    V0 : float
+        Impact speed [m/s]: the scale of speed guards (the turns).
+    weight : float
+        Weight carried by the ground, ``(M + m) g`` with a payload [N]: the scale of force
+        guards (releases, regrip).
+
+    Returns
+    -------
+    float
+        The scale [m, m/s or N].
+    """
+    for k in _SPEED_GUARDS:
+        if kind == k:
+            return V0
+    for k in _FORCE_GUARDS:
+        if kind == k:
+            return weight
+    return L0
 
 
 def tolerance_scale(p: DropParams) -> np.ndarray:

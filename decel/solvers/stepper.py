@@ -22,6 +22,8 @@ from dataclasses import dataclass
 
 from scipy.optimize import brentq
 
+from decel.solvers.settings import SETTINGS
+
 __all__ = ["SegmentResult", "integrate_segment", "SolverError", "dp_step", "dp_dense", "DP_A",
            "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR", "MAX_FACTOR", "ORDER_EXP",
            "LAST_STEP_SLACK"]
@@ -185,6 +187,8 @@ def integrate_segment(
     max_step: float = math.inf,
     max_steps: int = 1_000_000,
     n_err: int | None = None,
+    fire_below: Sequence[float] | None = None,
+    boundary: Sequence[bool] | None = None,
 ) -> SegmentResult:
     """Integrate ``y' = fun(t, y)`` from ``t0`` to ``t_end`` or to the first guard crossing.
 
@@ -204,7 +208,10 @@ def integrate_segment(
         Absolute tolerance per component [state units].
     guards : sequence of callable, optional
         Functions of the state, positive while the segment is valid [any unit]. A guard
-        that is not positive at ``t0`` is armed only once it has become positive.
+        that is not positive at ``t0`` is armed only once it has become positive (unless
+        ``fire_below`` says it fires at once). An armed guard fires where it reaches zero:
+        at a step's end, or inside a step whose ends are positive when the step's dense
+        output dips below zero (the grazing check, :func:`_dip`).
     h0 : float, optional
         First step [s]; chosen from the initial derivative when None.
     max_step : float, optional
@@ -216,6 +223,17 @@ def integrate_segment(
         scipy's RK45). The others are quadratures that ride on the steps without steering
         them, as SUNDIALS CVODES does by default for its quadrature variables
         (``errconQ`` off) [-].
+    fire_below : sequence of float, optional
+        Per guard, a band ``tol > 0`` [the guard's unit]: a guard below ``-tol`` at ``t0``
+        fires at ``t0`` (the segment has zero length; the most violated relative to its
+        band wins); one in ``[-tol, 0]`` is on its boundary and is watched from the start
+        as ``guard + tol`` until it has been positive. Default: none fires at the start,
+        and a guard not positive at ``t0`` is armed once positive.
+    boundary : sequence of bool, optional
+        With ``fire_below``: per guard, whether it belongs to the event that started the
+        segment (it sits on its boundary): not positive at ``t0``, it is watched shifted
+        to start at ``+tol`` (it fires when it falls by more than ``tol``) until it has
+        been positive; it never fires at ``t0``.
 
     Returns
     -------
@@ -254,8 +272,24 @@ def integrate_segment(
         h0 = min(h0, t_end - t)
     h = min(h0, max_step, t_end - t)
     g_prev = [g(y) for g in guards]
-    armed = [v > 0.0 for v in g_prev]
     ts, ys = [t], [y]
+    if fire_below is not None:
+        on_edge = list(boundary) if boundary is not None else [False] * len(guards)
+        violated = [(g_prev[i] / tol, i) for i, tol in enumerate(fire_below)
+                    if g_prev[i] < -tol and not on_edge[i]]
+        if violated:  # the mode holds for no time: a segment without samples
+            return SegmentResult([], [], min(violated)[1], h, nfev, 0)
+        # a guard on its boundary is watched from the start, shifted to start at +tol; any
+        # other in [-tol, 0] is shifted by tol
+        offs = [(tol - g0 if g0 <= 0.0 else 0.0) if edge else
+                (tol if -tol <= g0 <= 0.0 else 0.0)
+                for g0, tol, edge in zip(g_prev, fire_below, on_edge)]
+        g_prev = [g0 + off for g0, off in zip(g_prev, offs)]
+    else:
+        offs = [0.0] * len(guards)
+    raw = list(guards)
+    guards = [lambda yy, i=i: raw[i](yy) + offs[i] for i in range(len(raw))]
+    armed = [v > 0.0 for v in g_prev]
     nsteps = 0
     rejected = False
     while t < t_end:
@@ -288,11 +322,19 @@ def integrate_segment(
         g_new = [g(y_new) for g in guards]
         first, t_hit = None, math.inf
         for i, g in enumerate(guards):
-            if armed[i] and g_new[i] <= 0.0:
-                s_hit = _root(lambda s, g=g, y=y, K=K, h=h: g(dp_dense(y, K, h, s)),
-                              g_prev[i], g_new[i])
-                if t + s_hit * h < t_hit:
-                    first, t_hit = i, t + s_hit * h
+            if not armed[i]:
+                continue
+            def dense(s, g=g, y=y, K=K, h=h):
+                return g(dp_dense(y, K, h, s))
+            if g_new[i] <= 0.0:
+                s_hit = _root(dense, g_new[i], 1.0)
+            else:  # positive at both ends: a dip below zero inside the step?
+                s_neg = _dip(dense, g_prev[i], g_new[i])
+                if s_neg < 0.0:
+                    continue
+                s_hit = _root(dense, -1.0, s_neg)
+            if t + s_hit * h < t_hit:
+                first, t_hit = i, t + s_hit * h
         if first is not None:
             dt = t_hit - t
             if dt > 0.0:  # reach the event by error-controlled steps (one, almost always)
@@ -306,6 +348,9 @@ def integrate_segment(
             ys.append(y_hit)
             return SegmentResult(ts, ys, first, h, nfev, nsteps + 1)
         for i in range(len(guards)):
+            if offs[i] != 0.0 and g_new[i] - offs[i] > 0.0:  # positive now: unshifted
+                g_new[i] -= offs[i]
+                offs[i] = 0.0
             if g_new[i] > 0.0:
                 armed[i] = True
         g_prev = g_new
@@ -319,14 +364,69 @@ def integrate_segment(
     return SegmentResult(ts, ys, None, h, nfev, nsteps)
 
 
-def _root(fn, g0: float, g1: float) -> float:
-    """Fraction s in [0, 1] of the step at which the dense-output guard ``fn(s)`` vanishes."""
+def _root(fn, g1: float, s1: float) -> float:
+    """Fraction s in [0, s1] of the step at which the dense-output guard ``fn(s)`` vanishes
+    (``g1``, not positive, its value at ``s1``)."""
     if g1 == 0.0:
-        return 1.0
+        return s1
     lo = fn(0.0)
     if lo <= 0.0:  # rounding at an armed start: take the step start
         return 0.0
-    hi = fn(1.0)
+    hi = fn(s1)
     if hi > 0.0:  # dense output disagrees with the step end in the last bits
-        return 1.0
-    return brentq(fn, 0.0, 1.0, xtol=1e-15, rtol=4 * math.ulp(1.0))
+        return s1
+    return brentq(fn, 0.0, s1, xtol=1e-15, rtol=4 * math.ulp(1.0))
+
+
+_GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio [-]
+
+
+def _dip(fn, g0: float, g1: float) -> float:
+    """The grazing check of one accepted step whose guard is positive at both ends.
+
+    The guard ``fn(s)`` is evaluated at the step's midpoint on the dense output; when the
+    parabola through the three values comes within its own curvature of zero, the
+    interpolant's minimum is searched by golden section (``SETTINGS.dip_iterations``).
+
+    Parameters
+    ----------
+    fn : callable
+        The guard on the step's dense output, a function of the step fraction ``s`` [-].
+    g0, g1 : float
+        Its values at the step's start and end, both positive [the guard's unit].
+
+    Returns
+    -------
+    float
+        The fraction of the step at which the guard is not positive (the minimum found, or
+        the midpoint), or -1 when it stays positive [-].
+    """
+    gm = fn(0.5)
+    if gm <= 0.0:
+        return 0.5
+    curv = 2.0 * (g0 - 2.0 * gm + g1)  # the parabola a s^2 + b s + c through the values
+    if curv <= 0.0:
+        return -1.0
+    slope = -3.0 * g0 + 4.0 * gm - g1
+    s_min = -slope / (2.0 * curv)
+    if s_min <= 0.0 or s_min >= 1.0:
+        return -1.0
+    if g0 - slope * slope / (4.0 * curv) > 0.5 * curv:
+        return -1.0  # more than a curvature scale above zero: no crossing in this step
+    a, b = 0.0, 1.0
+    c, d = b - _GOLDEN * (b - a), a + _GOLDEN * (b - a)
+    gc, gd = fn(c), fn(d)
+    for _ in range(SETTINGS.dip_iterations):
+        if gc <= 0.0:
+            return c
+        if gd <= 0.0:
+            return d
+        if gc < gd:
+            b, d, gd = d, c, gc
+            c = b - _GOLDEN * (b - a)
+            gc = fn(c)
+        else:
+            a, c, gc = c, d, gd
+            d = a + _GOLDEN * (b - a)
+            gd = fn(d)
+    return c if gc <= 0.0 else (d if gd <= 0.0 else -1.0)
