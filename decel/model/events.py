@@ -60,6 +60,9 @@ EVENT_TABLE: tuple[EventRow, ...] = (
     EventRow("wall", "-d_bottom, -d_top (payload clear of the walls; consistent)",
              "the payload strikes the wall (penalty contact on)"),
     EventRow("wall-off", "d (payload against a wall)", "the payload leaves the wall"),
+    EventRow("crush", "2 clearance - e (contact, with a payload; consistent)",
+             "error: the deflection closed the rattle space (the floor reached the payload "
+             "held at the top wall)"),
 )
 #: a ``release`` found within this fraction of L0 of zero deflection is the plain ``lift`` it
 #: coincides with (both guards vanish at e = 0 when the ground's damping vanishes) [-]
@@ -210,6 +213,8 @@ class Switcher:
             if not math.isinf(p.e_c):
                 s = 1.0 if mode.phase == 1 else -1.0
                 out.append(("phase", lambda y: s * (p.e_c - (p.L0 - y[0]))))
+            if var == "consistent" and p.payload:
+                out.append(("crush", lambda y: 2.0 * p.clearance - (p.L0 - y[0])))
             if var == "consistent" and mode.grip:
                 out.append(("release", lambda y: forces(y, p, mode, var).ground))
             elif var == "consistent":
@@ -257,7 +262,7 @@ class Switcher:
 
     def switch(self, kind: str, y, mode: Mode) -> Mode | None:
         """The mode after event ``kind`` at state ``y`` (changed in place where a velocity is
-        set to zero at a turn); ``None`` for a terminal event (``"bottom"``).
+        set to zero at a turn); ``None`` for a terminal event (``"bottom"``, ``"crush"``).
 
         Parameters
         ----------
@@ -272,7 +277,7 @@ class Switcher:
         Returns
         -------
         Mode or None
-            The mode after the event; None after ``"bottom"``.
+            The mode after the event; None after ``"bottom"`` or ``"crush"``.
         """
         if kind == "touch":
             return Mode(True, 1, sign(y[1]), mode.sz, True, mode.wall)
@@ -281,7 +286,10 @@ class Switcher:
         if kind == "release":
             if self.p.L0 - y[0] <= LIFT_DEFLECTION * self.p.L0:  # at e = 0: a plain lift
                 return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
-            return mode._replace(grip=False, sZ=direction(y[1], mode.sZ))
+            released = mode._replace(grip=False)
+            if mode.sZ == 0:  # stuck on the ground: off it, nothing holds the container
+                return released._replace(sZ=self.container_turn(y, released))
+            return released._replace(sZ=direction(y[1], mode.sZ))
         if kind == "regrip":
             gripping = mode._replace(grip=True)
             if abs(y[1]) <= REGRIP_AT_REST * self.p.V0:  # at rest: a turn as well
@@ -293,7 +301,7 @@ class Switcher:
             return mode._replace(wall=-1 if abs(db) <= abs(dt) else 1)
         if kind == "wall-off":
             return mode._replace(wall=0)
-        if kind == "bottom":
+        if kind in ("bottom", "crush"):
             return None  # terminal: the contact model no longer applies (the driver says why)
         if kind == "phase":
             return mode._replace(phase=3 - mode.phase)

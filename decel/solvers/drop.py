@@ -355,6 +355,9 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
         if kind == "release" and new is not None and not new.contact:
             kind = "lift"  # a release at zero deflection is the lift it coincides with
         mode = new
+        if mode is None and kind == "crush":
+            raise SolverError(f"t = {t_new:.9g} s: {Status.crushed.message} "
+                              f"(clearance = {p.clearance:g} m)")
         if mode is None:
             raise SolverError(f"t = {t_new:.9g} s: {Status.bottomed_out.message} "
                               f"(L0 = {p.L0:g} m)")
@@ -425,7 +428,8 @@ def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) 
             break
         cap *= 4
     if status != Status.success:
-        where = f" (L0 = {p.L0:g} m)" if status == Status.bottomed_out else ""
+        where = (f" (L0 = {p.L0:g} m)" if status == Status.bottomed_out else
+                 f" (clearance = {p.clearance:g} m)" if status == Status.crushed else "")
         raise SolverError(f"t = {t_fail:.9g} s: {Status(status).message}{where}")
     n, n_g, n_e, nfev, nsteps = (int(c) for c in counts)
     ts, ys, seg_of = ts[:n], ys[:n], seg_of[:n]

@@ -110,7 +110,7 @@ def _jit(**options):
 
 
 _N = 14  # state length [-] (decel.model.equations.N_STATE)
-_NG = 12  # guard kinds [-]
+_NG = 13  # guard kinds [-]
 _TOUCH, _LIFT, _BOTTOM, _PHASE = int(EventKind.touch), int(EventKind.lift), \
     int(EventKind.bottom), int(EventKind.phase)
 _ZTURN, _ZREL, _zTURN, _zREL = int(EventKind.Z_turn), int(EventKind.Z_release), \
@@ -121,6 +121,8 @@ _OK, _BOTTOMED, _ZENO, _SEGMENTS, _STEPS, _UNDERFLOW, _NONFINITE, _FULL = (
     int(Status.success), int(Status.bottomed_out), int(Status.zeno), int(Status.too_many_segments),
     int(Status.too_many_steps), int(Status.step_underflow), int(Status.non_finite),
     int(Status.buffer_full))
+_CRUSHED = int(Status.crushed)
+_CRUSH = int(EventKind.crush)
 _MAX_SEGMENTS = SETTINGS.max_segments
 _MAX_ZERO = SETTINGS.max_zero_segments
 _MAX_STEPS = SETTINGS.max_steps
@@ -353,6 +355,9 @@ def _guard(kind, y, par, contact, phase, sZ, sz, paper, grip, wall):
         return par[I_L0] - y[0]
     if kind == _BOTTOM:
         return y[0]
+    if kind == _CRUSH:
+        c = par[I_L0] - par[I_h_wall] - 0.5 * par[I_payload_height]
+        return 2.0 * c - (par[I_L0] - y[0])
     if kind == _PHASE:
         s = 1.0 if phase == 1 else -1.0
         return s * (par[I_e_c] - (par[I_L0] - y[0]))
@@ -388,6 +393,9 @@ def _guard_list(par, contact, phase, sZ, sz, paper, grip, wall, kinds):
         n += 2
         if not math.isinf(par[I_e_c]):
             kinds[n] = _PHASE
+            n += 1
+        if not paper and par[I_payload] != 0.0:
+            kinds[n] = _CRUSH
             n += 1
         if not paper:
             kinds[n] = _RELEASE if grip else _REGRIP
@@ -893,6 +901,8 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             contact, phase, sZ, grip = False, 1, _sgn(y[1]), True
         elif fired == _BOTTOM:
             return _BOTTOMED, t
+        elif fired == _CRUSH:
+            return _CRUSHED, t
         elif fired == _PHASE:
             phase = 3 - phase
         elif fired == _ZTURN:
@@ -909,6 +919,9 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             if par[I_L0] - y[0] <= _LIFT_DEFLECTION * par[I_L0]:  # at e = 0: a plain lift
                 contact, phase, sZ, grip = False, 1, _sgn(y[1]), True
                 ev_kind[n_e - 1] = _LIFT
+            elif sZ == 0:  # stuck on the ground: off it, nothing holds the container
+                grip = False
+                sZ = _container_turn(y, par, contact, phase, sZ, sz, paper, grip, wall)
             else:
                 grip, sZ = False, _direction(y[1], sZ)
         elif fired == _REGRIP:

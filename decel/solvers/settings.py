@@ -105,6 +105,13 @@ class EventKind(IntEnum):
         6: the sliding payload's relative velocity reaches zero [-].
     z_release : int
         7: the stuck payload's holding force reaches ``delta`` [-].
+    release, regrip : int
+        8, 9: the ground's force reaches zero / would push again (consistent) [-].
+    wall, wall_off : int
+        10, 11: the payload strikes / leaves a wall (consistent) [-].
+    crush : int
+        12: the deflection closes the rattle space, ``e = 2 clearance`` (terminal;
+        consistent, with a payload) [-].
     label : str
         The event's name in the table [-].
     """
@@ -121,6 +128,7 @@ class EventKind(IntEnum):
     regrip = 9
     wall = 10
     wall_off = 11
+    crush = 12
 
     @property
     def label(self) -> str:
@@ -154,6 +162,9 @@ class Status(IntEnum):
         6: non-finite state or derivative in a step [-].
     buffer_full : int
         7: an output buffer of the kernel was too small (internal; retried) [-].
+    crushed : int
+        8: the deflection closed the rattle space, ``e >= 2 clearance`` (consistent variant,
+        with a payload): floor and top wall would both hold the payload [-].
     message : str
         What the code means, as a sentence [-].
     """
@@ -166,6 +177,7 @@ class Status(IntEnum):
     step_underflow = 5
     non_finite = 6
     buffer_full = 7
+    crushed = 8
 
     @property
     def message(self) -> str:
@@ -183,6 +195,8 @@ _MESSAGES = {
     Status.step_underflow: "the step size underflows the time",
     Status.non_finite: "non-finite state or derivative in a step",
     Status.buffer_full: "an output buffer of the kernel was too small (internal; retried)",
+    Status.crushed: "the deflection closed the rattle space (2 clearance): the floor reached "
+                    "the payload held at the top wall; the wall model does not apply",
 }
 
 
@@ -264,7 +278,7 @@ _FORCE_GUARDS = (5, 7, 8, 9)  # Z_release, z_release, release, regrip
 #: the event kinds in families of one quantity each (touch and lift, the turns and
 #: releases of a body, release and regrip, wall and wall-off): the guards of the event that
 #: started a segment sit on their boundary there
-_FAMILIES = (0, 0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6)
+_FAMILIES = (0, 0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7)
 
 
 def guard_family(kind: int) -> int:
