@@ -287,8 +287,8 @@ class Switcher:
             if self.p.L0 - y[0] <= LIFT_DEFLECTION * self.p.L0:  # at e = 0: a plain lift
                 return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
             released = mode._replace(grip=False)
-            if mode.sZ == 0:  # stuck on the ground: off it, nothing holds the container
-                return released._replace(sZ=self.container_turn(y, released))
+            if mode.sZ == 0:  # stuck on the ground, released: the ground's force fell
+                return released._replace(sZ=1)  # through zero, the rest lift it: upwards
             return released._replace(sZ=direction(y[1], mode.sZ))
         if kind == "regrip":
             gripping = mode._replace(grip=True)

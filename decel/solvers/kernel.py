@@ -337,12 +337,15 @@ def _step(t, y, f0, h, par, contact, phase, sZ, sz, paper, grip, wall, K, ynew, 
 @_jit()
 def _dense(y, K, h, s, out):
     """Dense-output state at fraction ``s`` of a step (:func:`decel.solvers.stepper.dp_dense`)."""
-    w = np.empty(7)
-    for q in range(7):
-        w[q] = s * (_P[q, 0] + s * (_P[q, 1] + s * (_P[q, 2] + s * _P[q, 3])))
+    w0 = s * (_P[0, 0] + s * (_P[0, 1] + s * (_P[0, 2] + s * _P[0, 3])))
+    w2 = s * (_P[2, 0] + s * (_P[2, 1] + s * (_P[2, 2] + s * _P[2, 3])))
+    w3 = s * (_P[3, 0] + s * (_P[3, 1] + s * (_P[3, 2] + s * _P[3, 3])))
+    w4 = s * (_P[4, 0] + s * (_P[4, 1] + s * (_P[4, 2] + s * _P[4, 3])))
+    w5 = s * (_P[5, 0] + s * (_P[5, 1] + s * (_P[5, 2] + s * _P[5, 3])))
+    w6 = s * (_P[6, 0] + s * (_P[6, 1] + s * (_P[6, 2] + s * _P[6, 3])))
     for j in range(_N):
-        out[j] = y[j] + h * (w[0] * K[0, j] + w[2] * K[2, j] + w[3] * K[3, j]
-                             + w[4] * K[4, j] + w[5] * K[5, j] + w[6] * K[6, j])
+        out[j] = y[j] + h * (w0 * K[0, j] + w2 * K[2, j] + w3 * K[3, j]
+                             + w4 * K[4, j] + w5 * K[5, j] + w6 * K[6, j])
 
 
 # ----------------------------------------------------------------------------- guards
@@ -380,6 +383,30 @@ def _guard(kind, y, par, contact, phase, sZ, sz, paper, grip, wall):
     if kind == _ZREL:
         return par[I_Delta] - abs(fr[2])
     return par[I_delta] - abs(fr[3])
+
+
+@_jit()
+def _guard_slope(kind, y, f, par, contact, phase, sZ, sz, wall):
+    """Time derivative of guard ``kind`` at state ``y`` with derivative ``f``, for the guards
+    of lengths and speeds (exact: they are linear in the state); NaN for the force guards,
+    whose derivative is not at hand."""
+    if kind == _TOUCH or kind == _BOTTOM or kind == _CRUSH:
+        return y[1]
+    if kind == _LIFT:
+        return -y[1]
+    if kind == _PHASE:
+        return y[1] if phase == 1 else -y[1]
+    if kind == _ZTURN:
+        return sZ * f[1]
+    if kind == _zTURN:
+        return sz * f[3]
+    if kind == _WALL or kind == _WALL_OFF:
+        pen = _penetrations(y, par, contact)
+        bottom = -y[1] - y[3] if contact else -y[3]  # d/dt of e - c - z
+        if kind == _WALL:
+            return -bottom if pen[0] >= pen[2] else -y[3]
+        return bottom if wall < 0 else y[3]
+    return math.nan
 
 
 @_jit()
@@ -479,16 +506,16 @@ def _root(kind, off, g1, s1, y, K, h, par, contact, phase, sZ, sz, paper, grip, 
 
 
 @_jit()
-def _dip(kind, off, g0, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp):
+def _dip(kind, off, g0, gm, g1, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall,
+         tmp):
     """The grazing check of one accepted step whose guard is positive at both ends.
 
-    The guard is evaluated at the step's midpoint on the dense output; when the parabola
-    through the three values (``g0``, midpoint, ``g1``) comes within its own curvature of
-    zero, the interpolant's minimum is searched by golden section. Returns the fraction of
-    the step at which the guard is not positive (the minimum found, or the midpoint), or -1
-    when it stays positive.
+    ``gm`` is the guard at the step's midpoint on the dense output; when the parabola
+    through the three values (``g0``, ``gm``, ``g1``) comes within its own curvature of zero,
+    the interpolant's minimum is searched by golden section. Returns the fraction of the step
+    at which the guard is not positive (the minimum found, or the midpoint), or -1 when it
+    stays positive.
     """
-    gm = _g_dense(kind, off, 0.5, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
     if gm <= 0.0:
         return 0.5
     curv = 2.0 * (g0 - 2.0 * gm + g1)  # the parabola a s^2 + b s + c through the values
@@ -717,6 +744,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     g_new = np.zeros(_NG)
     armed = np.zeros(_NG, dtype=np.bool_)
     offs = np.zeros(_NG)
+    ymid = np.zeros(_N)
     contact = par[I_gap] == 0.0
     phase, sZ, sz = 1, -1, 1
     grip, wall = True, 0
@@ -802,6 +830,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                 continue
             first = -1
             t_hit = math.inf
+            have_mid = False
             for i in range(ng):
                 g_new[i] = _guard(kinds[i], ynew, par, contact, phase, sZ, sz, paper, grip,
                                   wall) + offs[i]
@@ -812,8 +841,21 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                     s_hit = _root(kinds[i], offs[i], g_new[i], 1.0, y, K, h, par, contact,
                                   phase, sZ, sz, paper, grip, wall, dtmp)
                 else:  # positive at both ends: a dip below zero inside the step?
-                    s_neg = _dip(kinds[i], offs[i], g_prev[i], g_new[i], y, K, h, par, contact,
-                                 phase, sZ, sz, paper, grip, wall, dtmp)
+                    # a guard of a length or a speed falls at the start and rises at the end
+                    # around an interior minimum; for one that does not, there is none
+                    d0 = _guard_slope(kinds[i], y, K[0], par, contact, phase, sZ, sz, wall)
+                    if not math.isnan(d0):
+                        d1 = _guard_slope(kinds[i], ynew, K[6], par, contact, phase, sZ, sz,
+                                          wall)
+                        if d0 >= 0.0 or d1 <= 0.0:
+                            continue
+                    if not have_mid:
+                        _dense(y, K, h, 0.5, ymid)
+                        have_mid = True
+                    gm = _guard(kinds[i], ymid, par, contact, phase, sZ, sz, paper, grip,
+                                wall) + offs[i]
+                    s_neg = _dip(kinds[i], offs[i], g_prev[i], gm, g_new[i], y, K, h, par,
+                                 contact, phase, sZ, sz, paper, grip, wall, dtmp)
                     if s_neg < 0.0:
                         continue
                     s_hit = _root(kinds[i], offs[i], -1.0, s_neg, y, K, h, par, contact,
@@ -919,9 +961,8 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             if par[I_L0] - y[0] <= _LIFT_DEFLECTION * par[I_L0]:  # at e = 0: a plain lift
                 contact, phase, sZ, grip = False, 1, _sgn(y[1]), True
                 ev_kind[n_e - 1] = _LIFT
-            elif sZ == 0:  # stuck on the ground: off it, nothing holds the container
-                grip = False
-                sZ = _container_turn(y, par, contact, phase, sZ, sz, paper, grip, wall)
+            elif sZ == 0:  # stuck on the ground, released: the ground's force fell
+                grip, sZ = False, 1  # through zero, the rest lift it: upwards
             else:
                 grip, sZ = False, _direction(y[1], sZ)
         elif fired == _REGRIP:
