@@ -23,6 +23,13 @@ numba finds no writable cache folder (a read-only install, with neither the pack
 ``__pycache__`` nor ``NUMBA_CACHE_DIR`` nor the user's cache folder writable) the kernel is
 compiled in memory on first use in each process instead, with one warning that says so.
 
+Events (the guarantee, stated in the README's "What the event detection guarantees"): every
+guard is watched from the start of each segment whatever its sign (:func:`_offsets`,
+:func:`_violated_at_start`), and a step whose guard is positive at both ends is screened for
+a dip (the curvature of the last three values, the exact slopes of length and speed guards,
+:func:`_guard_slope`) and searched on its interpolant where the screens allow one
+(:func:`_dip`).
+
 Threads and processes: :func:`run_many` spreads the drops over the cores (numba's threading
 layer); :func:`run_many_serial` runs them one after the other, for the workers of an
 executor (``decel.sweep(..., executor=...)``), which bring their own parallelism. A process
@@ -745,6 +752,8 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     armed = np.zeros(_NG, dtype=np.bool_)
     offs = np.zeros(_NG)
     ymid = np.zeros(_N)
+    g_back = np.zeros(_NG)  # each guard one accepted step before g_prev (same segment)
+    h_back = 0.0  # the step between g_back and g_prev [s]; 0 when not at hand
     contact = par[I_gap] == 0.0
     phase, sZ, sz = 1, -1, 1
     grip, wall = True, 0
@@ -793,6 +802,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
         for i in range(ng):
             g_prev[i] += offs[i]
             armed[i] = g_prev[i] > 0.0
+        h_back = 0.0
         # a guard already violated at the start fires there: the mode holds for no time,
         # a zero-length segment that leaves no sample
         violated = _violated_at_start(ng, kinds, g_prev, par, rtol)
@@ -843,6 +853,14 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                 else:  # positive at both ends: a dip below zero inside the step?
                     # a guard of a length or a speed falls at the start and rises at the end
                     # around an interior minimum; for one that does not, there is none
+                    if h_back > 0.0:
+                        # the guard's curvature from its last three values: a parabola of
+                        # that curvature through both ends stays above zero when they are
+                        # more than four times its sag h^2 |g''| / 8 up
+                        curv = 2.0 * ((g_new[i] - g_prev[i]) / h - (g_prev[i] - g_back[i])
+                                      / h_back) / (h + h_back)
+                        if min(g_prev[i], g_new[i]) > 0.5 * abs(curv) * h * h:
+                            continue
                     d0 = _guard_slope(kinds[i], y, K[0], par, contact, phase, sZ, sz, wall)
                     if not math.isnan(d0):
                         d1 = _guard_slope(kinds[i], ynew, K[6], par, contact, phase, sZ, sz,
@@ -884,13 +902,17 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                 fired = kinds[first]
                 seg_steps += 1
                 break
+            h_next = h
             for i in range(ng):
                 if offs[i] != 0.0 and g_new[i] - offs[i] > 0.0:  # positive now: unshifted
                     g_new[i] -= offs[i]
                     offs[i] = 0.0
+                    h_next = 0.0  # the values jumped: no curvature from them
                 if g_new[i] > 0.0:
                     armed[i] = True
+                g_back[i] = g_prev[i]
                 g_prev[i] = g_new[i]
+            h_back = h_next
             t = t_end if last else t + h
             y[:] = ynew
             f[:] = K[6]
