@@ -372,16 +372,23 @@ def test_every_notebook_is_in_the_toc():
     )
 
 
+CHECK_TAG = "nbval-check-output"  # nbval's cell tag: the stored output is compared
+
+
 def test_notebook_cells_checked_by_nbval_exist():
-    marked = [
-        p.name
-        for p in NOTEBOOKS
-        if any(
-            "# NBVAL_CHECK_OUTPUT" in "".join(c["source"])
-            for c in json.loads(p.read_text("utf8"))["cells"]
-        )
-    ]
-    assert marked, "no notebook cell is compared by nbval (# NBVAL_CHECK_OUTPUT)"
+    tagged = {p.name: sum(CHECK_TAG in c.get("metadata", {}).get("tags", [])
+                          for c in json.loads(p.read_text("utf8"))["cells"])
+              for p in NOTEBOOKS}
+    assert sum(tagged.values()) >= 100, f"too few cells compared by nbval: {tagged}"
+
+
+@pytest.mark.parametrize("path", [p for p in NOTEBOOKS if p.stem not in
+                                  {Path(d).name for d in LIVE_ONLY}], ids=lambda p: p.name)
+def test_no_nbval_marker_is_visible_to_readers(path):
+    """nbval's markers are cell tags, which readers do not see, not comments in the code."""
+    shown = [i for i, c in enumerate(json.loads(path.read_text("utf8"))["cells"])
+             if c["cell_type"] == "code" and re.search(r"#\s*NBVAL_", "".join(c["source"]))]
+    assert not shown, f"cells {shown} carry an nbval comment; use the {CHECK_TAG!r} tag"
 
 
 def test_ci_runs_the_readme_test_command():
