@@ -328,14 +328,14 @@ def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step)
         if len(segments) >= SETTINGS.max_segments:
             raise SolverError(f"t = {t:.9g} s: {Status.too_many_segments.message}")
         named = sw.guards(mode)
+        codes = [EventKind.from_label(kind) for kind, _ in named]
         seg = integrate_segment(
             lambda tt, yy, mode=mode: rhs(tt, yy, p, mode, variant), t, y, t_end, rtol=rtol,
             atol=atol_v, guards=[g for _, g in named], h0=h, max_step=max_step,
             n_err=SETTINGS.error_components,
-            fire_below=[band * guard_scale(EventKind.from_label(kind), p.L0, p.V0, weight)
-                        for kind, _ in named],
-            boundary=[prev is not None and guard_family(EventKind.from_label(kind))
-                      == guard_family(prev) for kind, _ in named],
+            fire_below=[band * guard_scale(code, p.L0, p.V0, weight) for code in codes],
+            boundary=[prev is not None and guard_family(code) == guard_family(prev)
+                      for code in codes],
         )
         nfev += seg.nfev
         nsteps += seg.nsteps

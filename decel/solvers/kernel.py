@@ -77,6 +77,7 @@ from decel.solvers.settings import (
     Status,
     guard_family,
     guard_scale,
+    parabola_dips,
 )
 from decel.solvers.stepper import (
     DP_A,
@@ -84,6 +85,7 @@ from decel.solvers.stepper import (
     DP_C,
     DP_E,
     DP_P,
+    GOLDEN,
     LAST_STEP_SLACK,
     MAX_FACTOR,
     MIN_FACTOR,
@@ -144,7 +146,6 @@ _NERR = SETTINGS.error_components
 _LIFT_DEFLECTION = LIFT_DEFLECTION
 _GUARD_BAND = SETTINGS.guard_band
 _DIP_ITERS = SETTINGS.dip_iterations
-_GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio [-]
 _ROOT_RTOL = 4.0 * np.finfo(float).eps
 _A = np.zeros((7, 6))
 for _i, _row in enumerate(DP_A):
@@ -525,19 +526,11 @@ def _dip(kind, off, g0, gm, g1, y, K, h, par, contact, phase, sZ, sz, paper, gri
     """
     if gm <= 0.0:
         return 0.5
-    curv = 2.0 * (g0 - 2.0 * gm + g1)  # the parabola a s^2 + b s + c through the values
-    if curv <= 0.0:
-        return -1.0  # no interior minimum of the parabola
-    slope = -3.0 * g0 + 4.0 * gm - g1
-    s_min = -slope / (2.0 * curv)
-    if s_min <= 0.0 or s_min >= 1.0:
+    if not _parabola_dips(g0, gm, g1):
         return -1.0
-    lowest = g0 - slope * slope / (4.0 * curv)
-    if lowest > 0.5 * curv:
-        return -1.0  # more than a curvature scale above zero: no crossing in this step
     a, b = 0.0, 1.0
-    c = b - _GOLDEN * (b - a)
-    d = a + _GOLDEN * (b - a)
+    c = b - GOLDEN * (b - a)
+    d = a + GOLDEN * (b - a)
     gc = _g_dense(kind, off, c, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
     gd = _g_dense(kind, off, d, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall, tmp)
     for _ in range(_DIP_ITERS):
@@ -547,12 +540,12 @@ def _dip(kind, off, g0, gm, g1, y, K, h, par, contact, phase, sZ, sz, paper, gri
             return d
         if gc < gd:
             b, d, gd = d, c, gc
-            c = b - _GOLDEN * (b - a)
+            c = b - GOLDEN * (b - a)
             gc = _g_dense(kind, off, c, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall,
                           tmp)
         else:
             a, c, gc = c, d, gd
-            d = a + _GOLDEN * (b - a)
+            d = a + GOLDEN * (b - a)
             gd = _g_dense(kind, off, d, y, K, h, par, contact, phase, sZ, sz, paper, grip, wall,
                           tmp)
     return c if gc <= 0.0 else (d if gd <= 0.0 else -1.0)
@@ -560,6 +553,7 @@ def _dip(kind, off, g0, gm, g1, y, K, h, par, contact, phase, sZ, sz, paper, gri
 
 _guard_scale = _jit()(guard_scale)
 _guard_family = _jit()(guard_family)
+_parabola_dips = _jit()(parabola_dips)
 
 
 @_jit()
@@ -573,13 +567,14 @@ def _band(kind, par, rtol):
 
 
 @_jit()
-def _offsets(ng, kinds, g_start, par, rtol, prev_event, offs):
+def _offsets(ng, kinds, g_start, par, rtol, prev_event, offs, bands):
     """``offs[i]``, the shift of guard ``i`` at a segment's start (``prev_event``: the event
     that started it, -1 for none): a guard of its family that is not positive starts at
     plus its band; any other guard in ``[-band, 0]`` is shifted by its band; else 0. A
-    guard so shifted is watched from the segment's start."""
+    guard so shifted is watched from the segment's start. ``bands[i]`` gets its band."""
     for i in range(ng):
         band = _band(kinds[i], par, rtol)
+        bands[i] = band
         offs[i] = 0.0
         if prev_event >= 0 and _guard_family(kinds[i]) == _guard_family(prev_event):
             if g_start[i] <= 0.0:
@@ -589,13 +584,13 @@ def _offsets(ng, kinds, g_start, par, rtol, prev_event, offs):
 
 
 @_jit()
-def _violated_at_start(ng, kinds, g_prev, par, rtol):
+def _violated_at_start(ng, g_prev, bands):
     """Index of the guard most violated at a segment's start (below minus its band,
-    :func:`_band`; the largest violation relative to the band), or -1: the new mode does
-    not hold at all, so that event fires at once."""
+    ``bands[i]`` of :func:`_offsets`; the largest violation relative to the band), or -1:
+    the new mode does not hold at all, so that event fires at once."""
     worst, found = -1.0, -1
     for i in range(ng):
-        rel = g_prev[i] / _band(kinds[i], par, rtol)
+        rel = g_prev[i] / bands[i]
         if rel < worst:
             worst, found = rel, i
     return found
@@ -751,6 +746,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     g_new = np.zeros(_NG)
     armed = np.zeros(_NG, dtype=np.bool_)
     offs = np.zeros(_NG)
+    bands = np.zeros(_NG)
     ymid = np.zeros(_N)
     g_back = np.zeros(_NG)  # each guard one accepted step before g_prev (same segment)
     h_back = 0.0  # the step between g_back and g_prev [s]; 0 when not at hand
@@ -798,14 +794,14 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             g_prev[i] = _guard(kinds[i], y, par, contact, phase, sZ, sz, paper, grip, wall)
         # a guard on its boundary (within the band below zero) is watched from the start,
         # shifted by the band; one below the band fires at once (_violated_at_start)
-        _offsets(ng, kinds, g_prev, par, rtol, prev_event, offs)
+        _offsets(ng, kinds, g_prev, par, rtol, prev_event, offs, bands)
         for i in range(ng):
             g_prev[i] += offs[i]
             armed[i] = g_prev[i] > 0.0
         h_back = 0.0
         # a guard already violated at the start fires there: the mode holds for no time,
         # a zero-length segment that leaves no sample
-        violated = _violated_at_start(ng, kinds, g_prev, par, rtol)
+        violated = _violated_at_start(ng, g_prev, bands)
         fired = kinds[violated] if violated >= 0 else -1
         if fired < 0:
             if n_s >= cap_s:

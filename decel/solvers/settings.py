@@ -22,7 +22,7 @@ from decel.model.params import UNITS, DropParams
 from decel.model.synchrony import Z_RESOLUTION
 
 __all__ = ["PARAM_FIELDS", "param_array", "EventKind", "Status", "Settings", "SETTINGS",
-           "guard_scale", "guard_family",
+           "guard_scale", "guard_family", "parabola_dips",
            "tolerance_scale", "tolerance_scales", "RTOL_DEFAULT", "RTOL_RANGE"]
 
 #: the numeric fields of DropParams in declaration order, then the payload flag (1.0 / 0.0)
@@ -297,6 +297,34 @@ def guard_family(kind: int) -> int:
         The family's number [-].
     """
     return _FAMILIES[kind]
+
+
+def parabola_dips(g0: float, gm: float, g1: float) -> bool:
+    """Whether a guard positive at a step's ends may dip below zero inside it: the parabola
+    through its values at the start, midpoint and end has an interior minimum no more than
+    its own curvature above zero.
+
+    Plain arithmetic on floats, so that the compiled kernel compiles this same function.
+
+    Parameters
+    ----------
+    g0, gm, g1 : float
+        The guard at the step's start, midpoint (on the dense output) and end, ``g0`` and
+        ``g1`` positive [the guard's unit].
+
+    Returns
+    -------
+    bool
+        True when the interpolant's minimum is worth searching.
+    """
+    curv = 2.0 * (g0 - 2.0 * gm + g1)  # the parabola a s^2 + b s + c through the values
+    if curv <= 0.0:
+        return False  # no interior minimum
+    slope = -3.0 * g0 + 4.0 * gm - g1
+    s_min = -slope / (2.0 * curv)
+    if s_min <= 0.0 or s_min >= 1.0:
+        return False
+    return g0 - slope * slope / (4.0 * curv) <= 0.5 * curv
 
 
 def guard_scale(kind: int, L0: float, V0: float, weight: float) -> float:

@@ -22,11 +22,11 @@ from dataclasses import dataclass
 
 from scipy.optimize import brentq
 
-from decel.solvers.settings import SETTINGS
+from decel.solvers.settings import SETTINGS, parabola_dips
 
 __all__ = ["SegmentResult", "integrate_segment", "SolverError", "dp_step", "dp_dense", "DP_A",
            "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR", "MAX_FACTOR", "ORDER_EXP",
-           "LAST_STEP_SLACK"]
+           "LAST_STEP_SLACK", "GOLDEN"]
 
 # Dormand-Prince 5(4) tableau (identical to scipy.integrate.RK45)
 DP_C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0)
@@ -285,10 +285,10 @@ def integrate_segment(
                 (tol if -tol <= g0 <= 0.0 else 0.0)
                 for g0, tol, edge in zip(g_prev, fire_below, on_edge)]
         g_prev = [g0 + off for g0, off in zip(g_prev, offs)]
+        raw = list(guards)  # watched shifted by offs[i] (read live: a shift ends at 0)
+        guards = [lambda yy, i=i: raw[i](yy) + offs[i] for i in range(len(raw))]
     else:
         offs = [0.0] * len(guards)
-    raw = list(guards)
-    guards = [lambda yy, i=i: raw[i](yy) + offs[i] for i in range(len(raw))]
     armed = [v > 0.0 for v in g_prev]
     nsteps = 0
     rejected = False
@@ -378,7 +378,7 @@ def _root(fn, g1: float, s1: float) -> float:
     return brentq(fn, 0.0, s1, xtol=1e-15, rtol=4 * math.ulp(1.0))
 
 
-_GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio [-]
+GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio of the grazing check [-]
 
 
 def _dip(fn, g0: float, g1: float) -> float:
@@ -404,17 +404,10 @@ def _dip(fn, g0: float, g1: float) -> float:
     gm = fn(0.5)
     if gm <= 0.0:
         return 0.5
-    curv = 2.0 * (g0 - 2.0 * gm + g1)  # the parabola a s^2 + b s + c through the values
-    if curv <= 0.0:
+    if not parabola_dips(g0, gm, g1):
         return -1.0
-    slope = -3.0 * g0 + 4.0 * gm - g1
-    s_min = -slope / (2.0 * curv)
-    if s_min <= 0.0 or s_min >= 1.0:
-        return -1.0
-    if g0 - slope * slope / (4.0 * curv) > 0.5 * curv:
-        return -1.0  # more than a curvature scale above zero: no crossing in this step
     a, b = 0.0, 1.0
-    c, d = b - _GOLDEN * (b - a), a + _GOLDEN * (b - a)
+    c, d = b - GOLDEN * (b - a), a + GOLDEN * (b - a)
     gc, gd = fn(c), fn(d)
     for _ in range(SETTINGS.dip_iterations):
         if gc <= 0.0:
@@ -423,10 +416,10 @@ def _dip(fn, g0: float, g1: float) -> float:
             return d
         if gc < gd:
             b, d, gd = d, c, gc
-            c = b - _GOLDEN * (b - a)
+            c = b - GOLDEN * (b - a)
             gc = fn(c)
         else:
             a, c, gc = c, d, gd
-            d = a + _GOLDEN * (b - a)
+            d = a + GOLDEN * (b - a)
             gd = fn(d)
     return c if gc <= 0.0 else (d if gd <= 0.0 else -1.0)
