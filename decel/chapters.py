@@ -24,11 +24,13 @@ from __future__ import annotations
 
 import functools
 import tomllib
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 
-__all__ = ["Page", "Part", "KINDS", "pages", "parts", "get", "toc_files", "toc_yaml",
-           "REGISTRY"]
+__all__ = ["Page", "Part", "KINDS", "pages", "parts", "get", "modules", "toc_files",
+           "toc_yaml", "REGISTRY"]
 
 #: the registry file, shipped inside the package
 REGISTRY = Path(__file__).with_name("chapters.toml")
@@ -192,6 +194,37 @@ def get(key: str) -> Page:
             return p
     raise ValueError(f"chapter key = {key!r}: not in decel/chapters.toml "
                      f"(keys: {', '.join(p.key for p in _load()[1])})")
+
+
+def modules(field: str, available: Iterable[ModuleType]) -> tuple[ModuleType, ...]:
+    """The modules the registry names in ``field``, in the book's order (each once), taken
+    from the ``available`` ones (a package face passes the modules it imports).
+
+    Parameters
+    ----------
+    field : str
+        ``"claims"``, ``"figures"`` or ``"exercises"``.
+    available : iterable of module
+        The modules that may be named.
+
+    Returns
+    -------
+    tuple of module
+        The named modules, in the order of their first mention.
+    """
+    if field not in ("claims", "figures", "exercises"):
+        raise ValueError(f"field = {field!r}: must be 'claims', 'figures' or 'exercises'")
+    by_name = {m.__name__: m for m in available}
+    names = []
+    for page in pages():
+        value = getattr(page, field)
+        names += list(value) if isinstance(value, tuple) else [value] if value else []
+    names = list(dict.fromkeys(names))
+    unknown = [n for n in names if n not in by_name]
+    if unknown:
+        raise ValueError(f"decel/chapters.toml names {field} modules {unknown} that are not "
+                         f"imported beside {sorted(by_name)}")
+    return tuple(by_name[n] for n in names)
 
 
 def toc_files() -> list[str]:

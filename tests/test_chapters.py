@@ -130,3 +130,11 @@ def test_registry_rejects_a_bad_entry(tmp_path, bad, message):
                     f"[[page]]\n{bad}\n", encoding="utf8")
     with pytest.raises(ValueError, match=message):
         chapters._load(path)
+
+
+def test_a_module_the_registry_names_must_be_imported():
+    with pytest.raises(ValueError, match=r"exercises modules \[.*not imported"):
+        chapters.modules("exercises", ())
+    with pytest.raises(ValueError, match="field"):
+        chapters.modules("figure", ())
+    assert chapters.modules("claims", claims_modules()) == claims_modules()

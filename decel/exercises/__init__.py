@@ -34,11 +34,10 @@ from decel.exercises.base import Exercise, Verdict
 
 __all__ = ["Exercise", "Verdict", "check", "known", "chapter_modules"]
 
-#: every exercise module of the package, by dotted name (the book's registry orders them)
-_MODULES = {m.__name__: m for m in (
-    calibration, concrete, contact, coupled_model, design, energy_balance, exact_solutions,
-    ground_types, interactive, introduction, linearization, phase_locking, project,
-    shell_modes, suspension)}
+#: every exercise module of the package (the book's registry orders them)
+_MODULES = (calibration, concrete, contact, coupled_model, design, energy_balance,
+            exact_solutions, ground_types, interactive, introduction, linearization,
+            phase_locking, project, shell_modes, suspension)
 
 
 def chapter_modules() -> tuple[ModuleType, ...]:
@@ -48,14 +47,10 @@ def chapter_modules() -> tuple[ModuleType, ...]:
     -------
     tuple of module
         The module named by the ``exercises`` field of each entry of
-        ``decel/chapters.toml`` that has one; each defines ``EXERCISES``.
+        ``decel/chapters.toml`` that has one (:func:`decel.chapters.modules`); each defines
+        ``EXERCISES``.
     """
-    names = [p.exercises for p in chapters.pages() if p.exercises]
-    unknown = [n for n in names if n not in _MODULES]
-    if unknown:
-        raise ValueError(f"decel/chapters.toml names exercise modules {unknown} that "
-                         f"decel.exercises does not import")
-    return tuple(_MODULES[n] for n in names)
+    return chapters.modules("exercises", _MODULES)
 
 
 def _registry() -> dict[str, Exercise]:

@@ -17,9 +17,8 @@ from decel.paper.ledger import Claim, Ledger
 
 __all__ = ["all_claims", "chapter_modules", "LEDGER"]
 
-#: every claims module of the package, by dotted name (the registry orders them)
-_MODULES = {m.__name__: m for m in (part1, concrete, energy_balance, phase_locking,
-                                     ground_types)}
+#: every claims module of the package (the registry orders them)
+_MODULES = (part1, concrete, energy_balance, phase_locking, ground_types)
 
 
 def chapter_modules() -> tuple[ModuleType, ...]:
@@ -29,14 +28,9 @@ def chapter_modules() -> tuple[ModuleType, ...]:
     -------
     tuple of module
         The modules named by the ``claims`` fields of ``decel/chapters.toml``, in the
-        order of their first mention.
+        order of their first mention (:func:`decel.chapters.modules`).
     """
-    names = dict.fromkeys(n for p in chapters.pages() for n in p.claims)
-    unknown = [n for n in names if n not in _MODULES]
-    if unknown:
-        raise ValueError(f"decel/chapters.toml names claims modules {unknown} that "
-                         f"decel.paper.claims does not import")
-    return tuple(_MODULES[n] for n in names)
+    return chapters.modules("claims", _MODULES)
 
 
 def all_claims() -> list[Claim]:
