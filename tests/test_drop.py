@@ -589,10 +589,9 @@ def test_wall_strike_is_a_penalty_impact():
     assert off.t - on.t == pytest.approx(math.pi * math.sqrt(p.m / p.k_wall), rel=0.2)
 
 
-@pytest.mark.parametrize("engine", ["compiled", "reference"])
-def test_budget_closes_across_consecutive_off_ground_segments(engine):
+def test_budget_closes_across_consecutive_off_ground_segments():
     """On grass at 10 m/s the container leaves the ground and the payload strikes the wall
-    while it is off: two off-the-ground segments in a row, one release loss (both engines)."""
+    while it is off: two off-the-ground segments in a row, one release loss."""
     from decel.analysis.ground import Ground
     from decel.paper import grounds as gr
 
@@ -600,7 +599,7 @@ def test_budget_closes_across_consecutive_off_ground_segments(engine):
     # released while still deflected, and the payload strikes before it has lifted off
     grass = Ground(name="grass", stiffness_scale=10.0, damping=475.409)
     p = gr.on_ground(gr.default_base(), grass).replace(V0=10.0)
-    r = simulate(p, t_end=0.1, engine=engine, rtol=gr.RTOL)
+    r = simulate(p, t_end=0.1, rtol=gr.RTOL)
     kinds = [e.kind for e in r.events]
     i = kinds.index("release")
     assert kinds[i + 1] == "wall"  # the wall strike splits the off-the-ground stretch

@@ -1,43 +1,54 @@
-"""The compiled kernel against the readable reference, and decel.sweep on it, drop by drop.
+"""The compiled engine's layouts, its readable path, and decel.sweep on it, drop by drop.
 
-The kernel (decel.solvers.kernel) is the reference algorithm (decel.solvers.drop) written for
-numba: the same steps, the same event location (Brent's method as scipy's brentq), the same
-switches. They must agree on every preset to 1e-9 (events, peaks, budget).
+The drop's numerics exist once (decel.model.equations, .events, .energy, .synchrony,
+decel.solvers.stepper, .peaks, .kernel). Run with NUMBA_DISABLE_JIT=1 the same source is plain
+Python: it must take the same steps and agree on every preset to 1e-9 (events, peaks,
+budget). A sweep must reproduce each of its drops run alone.
 """
 
-import itertools
+import json
 import math
+import os
+import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
 import decel
-from decel.model.equations import Mode, forces
-from decel.solvers import kernel
-from decel.solvers.settings import PARAM_FIELDS, EventKind, Status, param_array
+from decel.model.layout import (
+    GROUND_LAWS,
+    N_OUT,
+    N_STATE,
+    NUMERIC_FIELDS,
+    PARAM_DTYPE,
+    Out,
+    State,
+    param_record,
+)
+from decel.solvers.settings import EventKind, Status
 from decel.solvers.sweeps import sweep
 
 PRESETS = ["energy-balance", "concrete-2m", "contour-eps6000-H10-damped", "empty-concrete"]
-SAME = 1e-9  # agreement asked of the two paths and of sweep against simulate [-]
+SAME = 1e-9  # agreement asked of JIT off and on, and of sweep against simulate [-]
 
 
-def _modes():
-    for c, ph, sZ, sz, grip, wall in itertools.product(
-            [False, True], [1, 2], [-1, 0, 1], [-1, 0, 1], [True, False], [-1, 0, 1]):
-        if (sZ == 0 and not (c and grip)) or (not grip and not c):
-            continue
-        yield c, ph, sZ, sz, grip, wall
-
-
-def test_parameter_order_is_derived_from_dropparams():
+def test_parameter_record_is_derived_from_dropparams():
     from dataclasses import fields
 
     from decel.model.params import UNITS
     names = [f.name for f in fields(decel.DropParams) if f.name in UNITS]
-    assert list(PARAM_FIELDS) == names + ["payload"]
-    p = decel.presets["concrete-2m"]
-    assert dict(zip(PARAM_FIELDS, param_array(p).tolist()))["K"] == p.K
+    assert list(NUMERIC_FIELDS) == names
+    assert list(PARAM_DTYPE.names[:len(names)]) == names
+    p = decel.presets["concrete-2m"].replace(payload_height=0.11)
+    rec = param_record(p)
+    for name in names:
+        assert rec[name] == getattr(p, name), name
+    assert rec.clearance == p.clearance and bool(rec.payload) is True
+    assert GROUND_LAWS[rec.ground_law] == "shell" and rec.table_n == 0
+    with pytest.raises(ValueError, match="ground_table"):
+        p.replace(ground_table=((0.0, 0.0), (0.01, 5.0)))  # a table needs ground_law="table"
 
 
 def test_event_codes_follow_the_event_table():
@@ -46,70 +57,77 @@ def test_event_codes_follow_the_event_table():
     assert all(Status(c).message for c in range(len(Status)))
 
 
-@pytest.mark.parametrize("variant", ["consistent", "paper"])
-def test_kernel_forces_equal_model_forces_in_every_mode(variant):
-    rng = np.random.default_rng(3)
-    for name in ("concrete-2m", "empty-concrete"):
-        p = decel.presets[name].replace(e_c=0.01, c=5.0, B=0.3, Ba=0.01)
-        par = param_array(p)
-        for c, ph, sZ, sz, grip, wall in _modes():
-            for _ in range(3):
-                y = [p.L0 - rng.uniform(-0.01, 0.03), rng.uniform(-5, 5),
-                     rng.uniform(-0.15, 0.15), rng.uniform(-5, 5)] + [0.0] * 10
-                ref = forces(y, p, Mode(c, ph, sZ, sz, grip, wall), variant)
-                got = kernel.forces(np.array(y), par, c, ph, sZ, sz, variant == "paper", grip,
-                                    wall)
-                np.testing.assert_allclose(got, tuple(ref), rtol=1e-13, atol=1e-12)
+def test_state_layout_names_every_entry():
+    from decel.model.energy import DISSIPATION_INDEX
+    assert [s.value for s in State] == list(range(N_STATE))
+    assert DISSIPATION_INDEX["wall_damping"] == State.D_wall
+    assert DISSIPATION_INDEX["release"] == State.D_release
+    assert len(Out) == N_OUT and [o.value for o in Out] == list(range(N_OUT))
 
 
 ALL_PRESETS = sorted(decel.presets)
 
-
-@pytest.mark.parametrize("name", ALL_PRESETS)
-@pytest.mark.parametrize("variant", ["consistent", "paper"])
-def test_compiled_path_equals_the_reference(name, variant):
-    p = decel.presets[name]
-    runs = {}
-    for engine in ("compiled", "reference"):
+_JIT_OFF = """
+import json, math, sys
+import decel
+out = {}
+for name in sys.argv[1:]:
+    for variant in ("consistent", "paper"):
         try:
-            runs[engine] = decel.simulate(p, t_end=0.3, variant=variant, engine=engine)
+            r = decel.simulate(decel.presets[name], t_end=0.3, variant=variant)
         except decel.SolverError as exc:
-            runs[engine] = str(exc)
-    a, b = runs["compiled"], runs["reference"]
-    if isinstance(b, str):
-        assert isinstance(a, str) and a.split(":")[1] == b.split(":")[1]  # same reason
-        assert float(a.split()[2]) == pytest.approx(float(b.split()[2]), rel=SAME)
-        return
-    assert (a.nfev, a.nsteps, a.t.size) == (b.nfev, b.nsteps, b.t.size)
-    assert [e.kind for e in a.events] == [e.kind for e in b.events]
-    # An undamped drop amplifies a difference in the last bit of an event time (the sqrt(e)
-    # contact start is singular): the paths must agree to 1e-9, or where the drop itself is
-    # that sensitive, within 10x the change a 1e-15 relative nudge of V0 makes.
-    c = decel.simulate(p.replace(V0=p.V0 * (1.0 + 1e-15)), t_end=0.3, variant=variant,
-                       engine="reference")
-    e0 = b.energy["total"][0]
+            out[name + "/" + variant] = str(exc)
+            continue
+        out[name + "/" + variant] = dict(
+            nfev=r.nfev, nsteps=r.nsteps, n=int(r.t.size), events=[e.kind for e in r.events],
+            times=[e.t for e in r.events], peaks=[r.peak_container_acceleration,
+                                                  r.peak_payload_acceleration],
+            final=[float(r.energy["total"][-1]), float(r.energy["dissipated"][-1])],
+            closure=float(abs(r.energy["residual"]).max()), e0=float(r.energy["total"][0]),
+            sync=r.synchronism)
+print(json.dumps(out))
+"""
 
-    def close(x, y, z, scale):
-        return abs(x - y) <= max(SAME * scale, 10.0 * abs(z - y))
 
-    for ea, eb, ec in zip(a.events, b.events, c.events):
-        assert close(ea.t, eb.t, ec.t, eb.t), (ea, eb)
-    for key in ("peak_container_acceleration", "peak_payload_acceleration"):
-        assert close(getattr(a, key), getattr(b, key), getattr(c, key), getattr(b, key)), key
-    for key in ("total", "dissipated"):
-        assert close(a.energy[key][-1], b.energy[key][-1], c.energy[key][-1], e0), key
-    assert np.max(np.abs(a.energy["residual"])) <= np.max(np.abs(b.energy["residual"])) + SAME * e0
-    assert (a.synchronism is None) == (b.synchronism is None)
-    if b.synchronism is not None:
-        assert close(a.synchronism, b.synchronism, c.synchronism, abs(b.synchronism))
+@pytest.mark.slow
+def test_jit_off_runs_the_same_engine():
+    """The readable path is the compiled engine's own source run as plain Python
+    (``NUMBA_DISABLE_JIT=1``): on every preset and both variants it takes the same steps and
+    reports the same events, peaks and budget (to 1e-9; where a drop is that sensitive, the
+    last bits of libm's and LLVM's ``pow`` may differ)."""
+    env = dict(os.environ, NUMBA_DISABLE_JIT="1")
+    proc = subprocess.run([sys.executable, "-c", _JIT_OFF, *ALL_PRESETS], env=env,
+                          capture_output=True, text=True, timeout=900, check=True)
+    plain = json.loads(proc.stdout)
+    assert len(plain) == 2 * len(ALL_PRESETS)
+    for key, b in plain.items():
+        name, variant = key.split("/")
+        try:
+            a = decel.simulate(decel.presets[name], t_end=0.3, variant=variant)
+        except decel.SolverError as exc:
+            assert isinstance(b, str) and str(exc).split(":")[1] == b.split(":")[1], key
+            assert float(str(exc).split()[2]) == pytest.approx(float(b.split()[2]), rel=SAME)
+            continue
+        assert not isinstance(b, str), (key, b)
+        assert (a.nfev, a.nsteps, a.t.size) == (b["nfev"], b["nsteps"], b["n"]), key
+        assert [e.kind for e in a.events] == b["events"], key
+        np.testing.assert_allclose([e.t for e in a.events], b["times"], rtol=SAME, atol=0)
+        np.testing.assert_allclose([a.peak_container_acceleration,
+                                    a.peak_payload_acceleration], b["peaks"], rtol=SAME)
+        np.testing.assert_allclose([a.energy["total"][-1], a.energy["dissipated"][-1]],
+                                   b["final"], rtol=0, atol=SAME * b["e0"])
+        assert abs(np.abs(a.energy["residual"]).max() - b["closure"]) <= SAME * b["e0"]
+        assert (a.synchronism is None) == (b["sync"] is None)
+        if b["sync"] is not None:
+            assert a.synchronism == pytest.approx(b["sync"], rel=SAME, abs=1e-15)
 
 
 @pytest.mark.parametrize("name", PRESETS)
 @pytest.mark.parametrize("variant", ["consistent", "paper"])
-def test_sweep_reproduces_reference_drops(name, variant):
+def test_sweep_reproduces_single_drops(name, variant):
     base = decel.presets[name]
     ps = [base.replace(k=float(k)) for k in (600.0, 1400.0, 2600.0)]
-    singles = [decel.simulate(p, t_end=0.3, variant=variant, engine="reference") for p in ps]
+    singles = [decel.simulate(p, t_end=0.3, variant=variant) for p in ps]
     s = sweep(base, over={"k": [600.0, 1400.0, 2600.0]}, t_end=0.3, variant=variant,
               workers=1)
     for i, r in enumerate(singles):
@@ -225,10 +243,10 @@ def test_sweep_validation_messages():
         sweep({"k": 1.0}, over={"k": [1.0]}, t_end=0.1)
 
 
-def test_stuck_container_counts_match_the_reference():
+def test_stuck_container_counts_match_a_single_drop():
     # Coulomb stick and release: the damped contour preset sticks the container
     p = decel.presets["contour-eps6000-H1-damped"]
-    r = decel.simulate(p, t_end=0.3, engine="reference")
+    r = decel.simulate(p, t_end=0.3)
     assert any(e.kind == "Z-release" for e in r.events)
     s = decel.sweep_points([p], t_end=0.3)
     assert s.nsteps[0] == r.nsteps

@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent / "decel"
 
 #: layer of each top-level part of the package, lowest first (see decel/__init__.py)
 LAYERS = {
-    "decel._validate": 0, "decel.constants": 0, "decel.chapters": 0,
+    "decel._validate": 0, "decel._jit": 0, "decel.constants": 0, "decel.chapters": 0,
     "decel.shell": 1, "decel.contact": 1, "decel.springs": 1, "decel.exact": 1,
     "decel.symbolic": 1,
     "decel.model": 2,

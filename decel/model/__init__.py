@@ -3,6 +3,7 @@
 - :mod:`decel.model.params`: :class:`DropParams`, the frozen parameters of one drop (SI);
 - :mod:`decel.model.equations`: pure right-hand sides ``rhs(t, y, p, mode, variant)`` in the
   variants ``"paper"`` (as printed) and ``"consistent"``;
+- :mod:`decel.model.layout`: the named layouts (state, parameter record, mode, outputs);
 - :mod:`decel.model.events`: the one event table (guards and switches);
 - :mod:`decel.model.energy`: the energy budget whose terms close;
 - :mod:`decel.model.synchrony`: the paper's synchronism integral;
@@ -29,9 +30,12 @@ from decel.model.equations import (
 )
 from decel.model.events import (
     EVENT_KINDS,
-    Switcher,
+    EventKind,
+    guards,
     sign,
+    switch,
 )
+from decel.model.layout import State, param_record
 from decel.model.params import (
     UNITS,
     DropParams,
@@ -39,7 +43,6 @@ from decel.model.params import (
 )
 from decel.model.synchrony import (
     Z_RESOLUTION,
-    SyncTracker,
     synchronism,
 )
 
@@ -54,13 +57,16 @@ __all__ = [
     "forces",
     "rhs",
     "contact_elastic",
-    "Switcher",
+    "guards",
+    "switch",
     "sign",
+    "EventKind",
+    "State",
+    "param_record",
     "EVENT_KINDS",
     "DISSIPATION_KEYS",
     "shell_energy",
     "budget",
-    "SyncTracker",
     "synchronism",
     "Z_RESOLUTION",
 ]

@@ -14,69 +14,222 @@ on the container (the payload never feels the container's motion), so there
 
 The shell energy is the potential of the force the model uses: ``(2/3) a e^(3/2) + K e^2/2
 + (b/3) e^3`` below ``e_c`` and ``(8/3) a e^(3/2) + K e^2/2 + c e`` above, shifted to be
-continuous at ``e_c`` (the shift is zero when a, b, c, e_c come from the same shell).
+continuous at ``e_c`` (the shift is zero when a, b, c, e_c come from the same shell); for
+the ``"table"`` ground law it is the exact integral of the tabulated force.
+
+Each term is written once, compiled (:func:`energy_parts`, :func:`shell_energy_at`,
+:func:`release_losses_into`, :func:`budget_closure`); the engine runs them on its samples and
+the array functions below (:func:`budget`, :func:`shell_energy`, :func:`wall_energy`,
+:func:`release_losses`) run the same functions over arrays.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from decel._jit import jit
+from decel.model.equations import _variant
+from decel.model.layout import (
+    GROUND_TABLE,
+    N_STATE,
+    PARAM_DTYPE,
+    State,
+    param_record,
+)
 from decel.model.params import DropParams
 
-__all__ = ["DISSIPATION_KEYS", "DISSIPATION_INDEX", "shell_energy", "wall_energy",
-           "release_losses", "budget"]
+__all__ = ["DISSIPATION_KEYS", "DISSIPATION_INDEX", "ENERGY_PARTS", "shell_energy",
+           "wall_energy", "release_losses", "budget", "shell_energy_at", "energy_parts",
+           "release_losses_into", "fill_release", "budget_closure"]
 
 #: the dissipation channels and the state entry that integrates each
 DISSIPATION_INDEX = {
-    "stokes": 4,  # A Zd^2 during contact
-    "rayleigh": 5,  # B |Zd|^3 during contact
-    "coulomb_ground": 6,  # Delta |Zd| during contact
-    "air": 7,  # Ba |Zd|^3
-    "payload_viscous": 8,  # alpha zd^2
-    "payload_coulomb": 9,  # delta |zd|
-    "wall_damping": 12,  # c_wall d d'^2 during payload-wall strikes (consistent variant)
-    "release": 13,  # shell energy given up off the ground inside the contact range
+    "stokes": int(State.D_stokes),  # A Zd^2 during contact
+    "rayleigh": int(State.D_rayleigh),  # B |Zd|^3 during contact
+    "coulomb_ground": int(State.D_coulomb),  # Delta |Zd| during contact
+    "air": int(State.D_air),  # Ba |Zd|^3
+    "payload_viscous": int(State.D_alpha),  # alpha zd^2
+    "payload_coulomb": int(State.D_delta),  # delta |zd|
+    "wall_damping": int(State.D_wall),  # c_wall d d'^2 in payload-wall strikes (consistent)
+    "release": int(State.D_release),  # shell energy given up off the ground in contact range
 }
 #: names of the dissipation channels
 DISSIPATION_KEYS = tuple(DISSIPATION_INDEX)
+#: the stored energies of :func:`energy_parts`, in its order
+ENERGY_PARTS = ("kinetic", "gravity", "springs", "shell", "wall")
+_DISSIPATED = np.array(list(DISSIPATION_INDEX.values()), dtype=np.int64)
+_Z, _ZD, _z, _zD = int(State.Z), int(State.Zd), int(State.z), int(State.zd)
+_W, _REL = int(State.W_coupling), int(State.D_release)
 
 
-def _u1(e, p):
-    return 2.0 / 3.0 * p.a * e**1.5 + 0.5 * p.K * e * e + p.b / 3.0 * e**3
+# ----------------------------------------------------------------------------- compiled
+@jit()
+def _table_energy(par, e):
+    """Energy [J] of the tabulated ground force at deflection ``e`` [m] (exact integral of
+    the piecewise-linear force)."""
+    n = par.table_n
+    i = 0
+    while i < n - 2 and e > par.table_e[i + 1]:
+        i += 1
+    de = e - par.table_e[i]
+    slope = (par.table_F[i + 1] - par.table_F[i]) / (par.table_e[i + 1] - par.table_e[i])
+    return par.table_U[i] + par.table_F[i] * de + 0.5 * slope * de * de
 
 
-def _u2(e, p):
-    return 8.0 / 3.0 * p.a * e**1.5 + 0.5 * p.K * e * e + p.c * e
+@jit()
+def shell_energy_at(par, e):
+    """Elastic energy of the ground contact [J] at deflection ``e`` [m] (>= 0): the
+    potential of :func:`decel.model.equations.elastic_at`."""
+    if par.ground_law == GROUND_TABLE:
+        return _table_energy(par, e)
+    a, K, b, c, e_c = par.a, par.K, par.b, par.c, par.e_c
+    u1 = 2.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + b / 3.0 * e**3
+    if math.isfinite(e_c) and e > e_c:
+        u1c = 2.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + b / 3.0 * e_c**3
+        u2c = 8.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + c * e_c
+        return 8.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + c * e + u1c - u2c
+    return u1
 
 
-def shell_energy(Z, p: DropParams):
+@jit()
+def energy_parts(y, par, paper):
+    """``(kinetic, gravity, springs, shell, wall)`` [J] at state ``y``
+    (:data:`ENERGY_PARTS`): the mechanical energy of the variant, term by term."""
+    Z, Zd, z, zd = y[_Z], y[_ZD], y[_z], y[_zD]
+    M, g = par.M, par.g
+    m = par.m if par.payload else 0.0  # an empty container carries no payload energy
+    if not paper:
+        kin = 0.5 * M * Zd * Zd + 0.5 * m * (Zd + zd) ** 2
+        grav = M * g * Z + m * g * (Z + z)
+    else:
+        kin = 0.5 * M * Zd * Zd + 0.5 * (M + m) * zd * zd
+        grav = M * g * Z + m * g * z
+    springs = 0.0
+    if par.payload:
+        s = math.sqrt(z * z + par.l1 * par.l1)
+        springs = 2.0 * par.k * ((s - par.l0) ** 2 - (par.l1 - par.l0) ** 2)
+    e = max(par.L0 - Z, 0.0)
+    shell = shell_energy_at(par, e)
+    wall = 0.0
+    if not paper and par.payload:
+        c = par.clearance
+        d = max(e - c - z, z - c, 0.0)
+        wall = 0.5 * par.k_wall * d * d
+    return kin, grav, springs, shell, wall
+
+
+@jit()
+def _total(y, par, paper):
+    kin, grav, springs, shell, wall = energy_parts(y, par, paper)
+    return kin + grav + springs + shell + wall
+
+
+@jit()
+def release_losses_into(par, Z, released, segment, out):
+    """``D_release`` [J] at every sample into ``out`` (:func:`release_losses`)."""
+    base, start, current = 0.0, 0.0, -1
+    for i in range(Z.shape[0]):
+        if released[i]:
+            U = shell_energy_at(par, max(par.L0 - Z[i], 0.0))
+            if segment[i] != current:
+                if current >= 0:  # straight from one off-the-ground segment into the next
+                    base = out[i - 1]
+                current, start = segment[i], U
+            out[i] = base + start - U
+        else:
+            if current >= 0:
+                base, current = out[i - 1], -1
+            out[i] = base
+
+
+@jit()
+def fill_release(par, ys, seg_of, seg_mode, n):
+    """Write ``D_release`` [J] into the first ``n`` samples ``ys`` (one state per row) from
+    the modes of their segments (``seg_mode``, records of
+    :data:`~decel.model.layout.MODE_DTYPE`)."""
+    released = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        md = seg_mode[seg_of[i]]
+        released[i] = md["contact"] and not md["grip"]
+    release_losses_into(par, ys[:n, _Z], released, seg_of[:n], ys[:n, _REL])
+
+
+@jit()
+def budget_closure(par, paper, ys, n):
+    """``(e0, closure)`` [J]: the total energy of the first sample and the largest
+    ``|total + dissipated - coupling_work - e0|`` over the first ``n`` samples."""
+    e0 = _total(ys[0], par, paper)
+    worst = 0.0
+    for i in range(n):
+        y = ys[i]
+        r = _total(y, par, paper)
+        for j in _DISSIPATED:  # left to right, as total + D_stokes + ... + D_release
+            r += y[j]
+        r -= y[_W]
+        r -= e0
+        worst = max(worst, abs(r))
+    return e0, worst
+
+
+@jit()
+def _columns(Y, pars, paper, out):
+    """:func:`energy_parts` of every column of ``Y`` into the rows of ``out`` (one record
+    of ``pars`` per column, or one for all)."""
+    one = pars.shape[0] == 1
+    y = np.empty(Y.shape[0])
+    for j in range(Y.shape[1]):
+        y[:] = Y[:, j]
+        parts = energy_parts(y, pars[0] if one else pars[j], paper)
+        for k in range(5):
+            out[k, j] = parts[k]
+
+
+@jit()
+def _shell_column(Z, pars, out):
+    one = pars.shape[0] == 1
+    for j in range(Z.shape[0]):
+        par = pars[0] if one else pars[j]
+        out[j] = shell_energy_at(par, max(par.L0 - Z[j], 0.0))
+
+
+# ----------------------------------------------------------------------------- Python face
+def _records(p) -> np.ndarray:
+    """One parameter record (a DropParams) or one per column (a record array)."""
+    if isinstance(p, DropParams):
+        return np.array([param_record(p)], dtype=PARAM_DTYPE).view(np.recarray)
+    if isinstance(p, np.ndarray) and p.dtype == PARAM_DTYPE:
+        return p.reshape(-1).view(np.recarray)
+    raise ValueError(f"p = {type(p).__name__}: must be a DropParams or an array of parameter "
+                     "records (decel.model.layout.PARAM_DTYPE)")
+
+
+def shell_energy(Z, p) -> np.ndarray:
     """Shell elastic energy [J] at container height ``Z`` [m] (zero out of contact).
-
-    ``p`` may also hold arrays (one entry per drop,
-    as :func:`decel.solvers.sweep` passes them)
-    that broadcast against ``Z``.
 
     Parameters
     ----------
     Z : float or array_like
         Height of the container's centre of mass above ground [m].
-    p : DropParams
-        The drop (or a namespace of arrays with its fields); ``L0`` [m], ``a`` [N/m^(1/2)],
-        ``K`` [N/m], ``b`` [N/m^2], ``c`` [N] and ``e_c`` [m] are read.
+    p : DropParams or numpy.ndarray
+        The drop, or one parameter record per element of ``Z``
+        (:data:`~decel.model.layout.PARAM_DTYPE`).
 
     Returns
     -------
     numpy.ndarray
-        Shell energy ``U(L0 - Z)`` [J], of the broadcast shape of ``Z`` and ``p`` (0-d for
-        scalars).
+        Shell energy ``U(L0 - Z)`` [J], of the shape of ``Z`` (0-d for a scalar).
+
+    Examples
+    --------
+    >>> round(float(shell_energy(0.15 - 1e-4, DropParams())), 12)   # (2/3) 6000 (1e-4)^1.5
+    0.004
     """
     Z = np.asarray(Z, dtype=float)
-    e = np.clip(p.L0 - Z, 0.0, None)
-    e_c = np.asarray(p.e_c, dtype=float)
-    finite = np.isfinite(e_c)
-    e_cf = np.where(finite, e_c, 1.0)
-    shift = _u1(e_cf, p) - _u2(e_cf, p)
-    return np.where(finite & (e > e_cf), _u2(e, p) + shift, _u1(e, p))
+    out = np.empty(Z.size)
+    _shell_column(np.ascontiguousarray(Z.ravel()), _records(p), out)
+    return out.reshape(Z.shape)
 
 
 def wall_energy(Z, z, p) -> np.ndarray:
@@ -88,8 +241,8 @@ def wall_energy(Z, z, p) -> np.ndarray:
         Container height [m].
     z : array_like
         Payload position relative to the container centre [m].
-    p : DropParams
-        The drop (``k_wall`` [N/m], ``clearance`` [m], ``L0`` [m]); arrays broadcast.
+    p : DropParams or numpy.ndarray
+        The drop, or one parameter record per sample.
 
     Returns
     -------
@@ -97,14 +250,19 @@ def wall_energy(Z, z, p) -> np.ndarray:
         ``k_wall d^2 / 2`` with ``d`` the positive penetration at the bottom (``e - c - z``,
         ``e`` the geometric deflection) or at the top (``z - c``), else 0 [J].
     """
-    Z = np.asarray(Z, dtype=float)
-    z = np.asarray(z, dtype=float)
-    e = np.clip(p.L0 - Z, 0.0, None)
-    d = np.maximum(np.maximum(e - p.clearance - z, z - p.clearance), 0.0)
-    return np.where(p.payload, 0.5 * p.k_wall * d * d, 0.0)
+    Z, z = np.broadcast_arrays(np.asarray(Z, dtype=float), np.asarray(z, dtype=float))
+    Y = np.zeros((N_STATE, Z.size))
+    Y[_Z], Y[_z] = Z.ravel(), z.ravel()
+    return _parts(Y, _records(p), False)[ENERGY_PARTS.index("wall")].reshape(Z.shape)
 
 
-def release_losses(Z, released, segment, p) -> np.ndarray:
+def _parts(Y, pars, paper) -> np.ndarray:
+    out = np.empty((len(ENERGY_PARTS), Y.shape[1]))
+    _columns(np.ascontiguousarray(Y, dtype=float), pars, paper, out)
+    return out
+
+
+def release_losses(Z, released, segment, p: DropParams) -> np.ndarray:
     """The shell energy lost off the ground, ``D_release`` [J] at every sample, exactly.
 
     While the container is off the ground inside its contact range (``released``), the
@@ -129,24 +287,14 @@ def release_losses(Z, released, segment, p) -> np.ndarray:
     numpy.ndarray
         ``D_release`` [J] at every sample (non-decreasing).
     """
-    U = shell_energy(Z, p)
-    out = np.zeros(U.shape)
-    base, start, current = 0.0, 0.0, -1
-    for i in range(U.size):
-        if released[i]:
-            if segment[i] != current:
-                if current >= 0:  # straight from one off-the-ground segment into the next
-                    base = out[i - 1]
-                current, start = segment[i], U[i]
-            out[i] = base + start - U[i]
-        else:
-            if current >= 0:
-                base, current = out[i - 1], -1
-            out[i] = base
+    Z = np.ascontiguousarray(Z, dtype=float).ravel()
+    out = np.zeros(Z.size)
+    release_losses_into(param_record(p), Z, np.asarray(released, dtype=bool).ravel(),
+                        np.asarray(segment, dtype=np.int64).ravel(), out)
     return out
 
 
-def budget(y: np.ndarray, p: DropParams, variant: str, e0=None) -> dict[str, np.ndarray]:
+def budget(y: np.ndarray, p, variant: str, e0=None) -> dict[str, np.ndarray]:
     """Energy terms [J] along a trajectory ``y`` of shape (N_STATE, n).
 
     ``residual = total + dissipated - coupling_work - e0`` with ``e0`` the first total (or
@@ -156,10 +304,10 @@ def budget(y: np.ndarray, p: DropParams, variant: str, e0=None) -> dict[str, np.
     ----------
     y : numpy.ndarray
         States, shape ``(N_STATE, n)``, one column per sample (or per drop)
-        [m, m/s, m, m/s, J (seven entries), m^2/s].
-    p : DropParams
-        The drop, or a namespace of arrays of its fields with one entry per column (and a
-        boolean ``payload``).
+        [m, m/s, m, m/s, J (seven entries), m^2/s, J, J].
+    p : DropParams or numpy.ndarray
+        The drop, or one parameter record per column
+        (:data:`~decel.model.layout.PARAM_DTYPE`, as :func:`decel.sweep` passes them).
     variant : str
         ``"paper"`` or ``"consistent"`` (:mod:`decel.model.equations`) [-].
     e0 : float or array_like, optional
@@ -169,32 +317,20 @@ def budget(y: np.ndarray, p: DropParams, variant: str, e0=None) -> dict[str, np.
     -------
     dict of str to numpy.ndarray
         Arrays of length ``n`` [J]: ``"kinetic"``, ``"gravity"``, ``"springs"``,
-        ``"shell"``, ``"total"``, one entry per :data:`DISSIPATION_KEYS` channel,
-        ``"dissipated"``, ``"coupling_work"`` and ``"residual"``.
+        ``"shell"``, ``"wall"``, ``"total"``, one entry per :data:`DISSIPATION_KEYS`
+        channel, ``"dissipated"``, ``"coupling_work"`` and ``"residual"``.
     """
-    Z, Zd, z, zd = y[0], y[1], y[2], y[3]
-    M, g = p.M, p.g
-    m = np.where(p.payload, p.m, 0.0)  # an empty container carries no payload energy
-    out: dict[str, np.ndarray] = {}
-    if variant == "consistent":
-        kin = 0.5 * M * Zd**2 + 0.5 * m * (Zd + zd) ** 2
-        grav = M * g * Z + m * g * (Z + z)
-    else:
-        kin = 0.5 * M * Zd**2 + 0.5 * (M + m) * zd**2
-        grav = M * g * Z + m * g * z
-    s = np.sqrt(z * z + p.l1 * p.l1)
-    springs = np.where(p.payload, 2.0 * p.k * ((s - p.l0) ** 2 - (p.l1 - p.l0) ** 2), 0.0)
-    out["kinetic"] = kin
-    out["gravity"] = grav
-    out["springs"] = springs
-    out["shell"] = shell_energy(Z, p)
-    out["wall"] = (wall_energy(Z, z, p) if variant == "consistent"
-                   else np.zeros_like(np.asarray(Z, dtype=float)))
-    out["total"] = kin + grav + springs + out["shell"] + out["wall"]
+    paper = _variant(variant)
+    y = np.asarray(y, dtype=float)
+    parts = _parts(y, _records(p), paper)
+    out: dict[str, np.ndarray] = {name: parts[k] for k, name in enumerate(ENERGY_PARTS)}
+    out["total"] = (out["kinetic"] + out["gravity"] + out["springs"] + out["shell"]
+                    + out["wall"])
     for key, i in DISSIPATION_INDEX.items():
         out[key] = y[i].copy()
     out["dissipated"] = np.sum([y[i] for i in DISSIPATION_INDEX.values()], axis=0)
-    out["coupling_work"] = y[10].copy()
+    out["coupling_work"] = y[_W].copy()
     start = out["total"][0] if e0 is None else e0
     out["residual"] = out["total"] + out["dissipated"] - out["coupling_work"] - start
     return out
+

@@ -13,7 +13,8 @@ W_coupling, S, D_wall, D_release]``:
   (consistent variant only, see below).
 
 Forces (upward positive). Contact acts while ``0 <= Z <= L0`` with deflection ``e = L0 - Z``:
-elastic ``C_el = a sqrt(e) + K e + b e^2`` (phase I) or ``4 a sqrt(e) + K e + c`` (phase II),
+elastic ``C_el = a sqrt(e) + K e + b e^2`` (phase I) or ``4 a sqrt(e) + K e + c`` (phase II)
+for the ground law ``"shell"``, the tabulated curve for ``"table"``,
 Stokes ``-A Zd``, Rayleigh ``-B Zd |Zd|`` and Coulomb ``-Delta sign(Zd)``; air drag
 ``-Ba Zd |Zd|`` always. Between payload and container: spring ``f(z)``, viscous ``-alpha zd``,
 Coulomb ``-delta sign(zd)``.
@@ -52,6 +53,17 @@ Coulomb terms are never evaluated at a zero velocity: a :class:`Mode` fixes the 
 sliding velocity for a whole segment, or marks a degree of freedom as stuck (velocity 0,
 acceleration 0, friction force whatever holds it, reported so the driver can check it
 stays below its limit). The driver (:mod:`decel.simulate`) switches modes at events.
+
+Written once
+------------
+The functions ending in ``_at`` (:func:`forces_at`, :func:`rhs_into`, :func:`elastic_at`,
+:func:`penetration_at`, :func:`wall_at`) are the model: compiled with numba, they take the
+state as a float array (:class:`~decel.model.layout.State`), the parameter record
+(:func:`~decel.model.layout.param_record`), the :class:`Mode` and ``paper`` (True for the
+paper variant), and they are what the drop engine runs. :func:`forces`, :func:`rhs`,
+:func:`contact_elastic`, :func:`wall_penetration` and :func:`wall_force` are their Python
+face: they take a :class:`~decel.model.params.DropParams` and a variant name, check them
+and call the same compiled functions.
 """
 
 from __future__ import annotations
@@ -59,42 +71,19 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
+import numpy as np
+
+from decel import _validate as v
+from decel._jit import jit
 from decel.constants import VARIANTS
+from decel.model.layout import GROUND_TABLE, N_STATE, Mode, State, param_record
 from decel.model.params import DropParams
 
 __all__ = ["Mode", "Forces", "VARIANTS", "N_STATE", "forces", "rhs", "contact_elastic",
-           "wall_penetration", "wall_force"]
+           "wall_penetration", "wall_force", "forces_at", "rhs_into", "elastic_at",
+           "penetration_at", "wall_at", "table_force", "as_mode"]
 
-N_STATE = 14  # length of the state vector [-]
-
-
-class Mode(NamedTuple):
-    """Discrete state of one smooth segment.
-
-    Attributes
-    ----------
-    contact : bool
-        The container touches the ground (``0 <= Z <= L0``) [-].
-    phase : int
-        Shell phase, 1 (flattened) or 2 (buckled) [-].
-    sZ : int
-        Sign used for the container velocity in the sign terms, +1/-1, or 0 when the
-        container sticks (only in contact with ``Delta > 0``) [-].
-    sz : int
-        The same for the payload's relative velocity; 0 when it sticks (``delta > 0``) [-].
-    grip : bool
-        In contact: the ground pushes (True), or the container has left it inside the
-        geometric contact range and feels no ground force (False, consistent variant) [-].
-    wall : int
-        Payload-wall contact: 0 none, -1 at the bottom, +1 at the top (consistent) [-].
-    """
-
-    contact: bool
-    phase: int
-    sZ: int
-    sz: int
-    grip: bool = True
-    wall: int = 0
+_Z, _ZD, _z, _zD = int(State.Z), int(State.Zd), int(State.z), int(State.zd)
 
 
 class Forces(NamedTuple):
@@ -136,6 +125,189 @@ class Forces(NamedTuple):
     wall_damping: float = 0.0  # its Hunt-Crossley part c_wall d d' [N]
 
 
+# ----------------------------------------------------------------------------- compiled
+@jit()
+def table_force(par, e):
+    """Elastic force [N] of the ground's tabulated curve at deflection ``e`` [m] >= 0:
+    linear between the points of ``par.table_e``, ``par.table_F`` and beyond the last."""
+    n = par.table_n
+    i = 0
+    while i < n - 2 and e > par.table_e[i + 1]:
+        i += 1
+    slope = (par.table_F[i + 1] - par.table_F[i]) / (par.table_e[i + 1] - par.table_e[i])
+    return par.table_F[i] + slope * (e - par.table_e[i])
+
+
+@jit()
+def elastic_at(par, e, phase):
+    """Elastic contact force [N] of the ground law at deflection ``e`` [m] (>= 0) in shell
+    ``phase`` (1 or 2; the table law has no phases): compiled core of
+    :func:`contact_elastic`."""
+    if par.ground_law == GROUND_TABLE:
+        return table_force(par, e)
+    r = math.sqrt(e)
+    if phase == 1:
+        return par.a * r + par.K * e + par.b * e * e
+    return 4.0 * par.a * r + par.K * e + par.c
+
+
+@jit()
+def penetration_at(y, par, contact):
+    """``(d_bottom, d_bottom', d_top, d_top')`` [m, m/s]: compiled core of
+    :func:`wall_penetration`."""
+    c = par.clearance
+    if contact:
+        e, e_dot = par.L0 - y[_Z], -y[_ZD]
+    else:
+        e, e_dot = 0.0, 0.0
+    return e - c - y[_z], e_dot - y[_zD], y[_z] - c, y[_zD]
+
+
+@jit()
+def wall_at(y, par, mode):
+    """``(force, damping, through_ground)`` of the wall law in ``mode``: compiled core of
+    :func:`wall_force` (the law ``par.wall_law``; ``mode.strike`` is the impact speed)."""
+    if mode.wall == 0 or not par.payload:
+        return 0.0, 0.0, False
+    db, db_dot, dt, dt_dot = penetration_at(y, par, mode.contact)
+    if mode.wall < 0:
+        damp = par.c_wall * db * db_dot
+        return par.k_wall * db + damp, damp, mode.contact
+    damp = par.c_wall * dt * dt_dot
+    return -(par.k_wall * dt + damp), damp, False
+
+
+@jit()
+def forces_at(y, par, mode, paper):
+    """Accelerations and friction forces at state ``y`` in ``mode``: compiled core of
+    :func:`forces` (``par`` a parameter record, ``paper`` True for the paper variant)."""
+    Z, Zd, z, zd = y[_Z], y[_ZD], y[_z], y[_zD]
+    M, g = par.M, par.g
+    sZ, sz = mode.sZ, mode.sz
+    # external forces on the container except its Coulomb friction
+    F_Z = -M * g - par.Ba * sZ * Zd * Zd
+    elastic = 0.0
+    phi_Z = 0.0
+    grips = mode.contact and (mode.grip or paper)
+    if grips:
+        e = par.L0 - Z
+        if e < 0.0:
+            e = 0.0
+        elastic = elastic_at(par, e, mode.phase)
+        F_Z += elastic - par.A * Zd - par.B * sZ * Zd * Zd
+        phi_Z = -par.Delta * sZ
+    if not par.payload:
+        if sZ == 0:
+            return Forces(0.0, 0.0, -F_Z, 0.0, elastic, 0.0, elastic - par.A * Zd - F_Z, 0.0,
+                          0.0)
+        N = elastic - par.A * Zd - par.B * sZ * Zd * Zd + phi_Z if grips else 0.0
+        return Forces((F_Z + phi_Z) / M, 0.0, phi_Z, 0.0, elastic, 0.0, N, 0.0, 0.0)
+    m = par.m
+    s = math.sqrt(z * z + par.l1 * par.l1)
+    f = -4.0 * par.k * z * (s - par.l0) / s  # the four springs' force on the payload
+    P0 = f - par.alpha * zd  # internal force on the payload except its Coulomb friction
+    if not paper:
+        w, w_damp, w_gnd = wall_at(y, par, mode)
+        W_gnd = w if w_gnd else 0.0  # payload-ground force through the flattened wall
+        if not w_gnd:
+            P0 += w  # or payload-container force
+        Q = -m * g + W_gnd  # external force on the payload besides the container's
+        if sz != 0:
+            phi_z = -par.delta * sz
+            if sZ != 0:
+                Zdd = (F_Z + phi_Z - P0 - phi_z) / M
+            else:
+                Zdd = 0.0
+                phi_Z = -(F_Z - P0 - phi_z)
+            zdd = (Q + P0 + phi_z) / m - Zdd
+        else:
+            zdd = 0.0
+            if sZ != 0:
+                Zdd = (F_Z + phi_Z + Q) / (M + m)
+            else:
+                Zdd = 0.0
+                phi_Z = -(F_Z + Q)
+            phi_z = m * Zdd - Q - P0
+        N = elastic - par.A * Zd - par.B * sZ * Zd * Zd + phi_Z if grips else 0.0
+        return Forces(Zdd, zdd, phi_Z, phi_z, elastic, f, N, w, w_damp)
+    # variant "paper", as printed: one-way reaction f(z), payload inertia M + m
+    if sZ != 0:
+        Zdd = (F_Z + phi_Z - f) / M
+    else:
+        Zdd = 0.0
+        phi_Z = -(F_Z - f)
+    if sz != 0:
+        phi_z = -par.delta * sz
+        zdd = (-m * g + P0 + phi_z) / (M + m)
+    else:
+        zdd = 0.0
+        phi_z = m * g - P0
+    N = elastic - par.A * Zd - par.B * sZ * Zd * Zd + phi_Z if grips else 0.0
+    return Forces(Zdd, zdd, phi_Z, phi_z, elastic, f, N, 0.0, 0.0)
+
+
+@jit()
+def rhs_into(y, par, mode, paper, out):
+    """``dy/dt`` into ``out`` (:data:`N_STATE` entries, :class:`State` order): compiled core
+    of :func:`rhs`."""
+    Zd, zd = y[_ZD], y[_zD]
+    fr = forces_at(y, par, mode, paper)
+    grips = mode.contact and (mode.grip or paper)
+    aZ = abs(Zd)
+    out[State.Z] = Zd
+    out[State.Zd] = fr.Zdd
+    out[State.z] = zd
+    out[State.zd] = fr.zdd
+    out[State.D_stokes] = par.A * Zd * Zd if grips else 0.0
+    out[State.D_rayleigh] = par.B * aZ * Zd * Zd if grips else 0.0
+    out[State.D_coulomb] = -fr.phi_Z * Zd
+    out[State.D_air] = par.Ba * aZ * Zd * Zd
+    out[State.D_alpha] = par.alpha * zd * zd if par.payload else 0.0
+    out[State.D_delta] = -fr.phi_z * zd if par.payload else 0.0
+    out[State.W_coupling] = -fr.spring * Zd if paper else 0.0
+    out[State.S] = Zd * zd
+    out[State.D_wall] = 0.0
+    out[State.D_release] = 0.0  # filled exactly after the run (decel.model.energy)
+    if not paper and mode.wall != 0 and par.payload:
+        pen = penetration_at(y, par, mode.contact)
+        out[State.D_wall] = fr.wall_damping * (pen[1] if mode.wall < 0 else pen[3])
+
+
+# ----------------------------------------------------------------------------- Python face
+def _variant(variant: str) -> bool:
+    """True for ``"paper"``; ValueError for an unknown variant."""
+    v.choice("variant", variant, VARIANTS)
+    return variant == "paper"
+
+
+def _state(y) -> np.ndarray:
+    """``y`` as a float array of at least the four motion entries."""
+    arr = np.asarray(y, dtype=float).ravel()
+    if arr.size < 4:
+        raise ValueError(f"y: {arr.size} entries; need at least Z [m], Zd [m/s], z [m], "
+                         "zd [m/s]")
+    return arr
+
+
+def as_mode(mode) -> Mode:
+    """``mode`` with plain Python types, so that the compiled functions see one type.
+
+    Parameters
+    ----------
+    mode : Mode
+        A segment's mode.
+
+    Returns
+    -------
+    Mode
+        The same mode (bools, ints and a float) [-].
+    """
+    if not isinstance(mode, Mode):
+        raise ValueError(f"mode = {mode!r}: must be a decel.model.equations.Mode")
+    return Mode(bool(mode.contact), int(mode.phase), int(mode.sZ), int(mode.sz),
+                bool(mode.grip), int(mode.wall), float(mode.strike))
+
+
 def contact_elastic(e: float, p: DropParams, phase: int) -> float:
     """Elastic contact force [N] at deflection ``e`` [m] (>= 0) in shell ``phase`` 1 or 2.
 
@@ -144,25 +316,23 @@ def contact_elastic(e: float, p: DropParams, phase: int) -> float:
     e : float
         Deflection ``L0 - Z`` [m], >= 0.
     p : DropParams
-        The drop; ``a`` [N/m^(1/2)], ``K`` [N/m], ``b`` [N/m^2] and ``c`` [N] are read.
+        The drop; for the ``"shell"`` law ``a`` [N/m^(1/2)], ``K`` [N/m], ``b`` [N/m^2] and
+        ``c`` [N] are read, for ``"table"`` its ``ground_table``.
     phase : int
         Shell phase [-]: 1 gives ``a sqrt(e) + K e + b e^2``, any other value the phase II
-        force ``4 a sqrt(e) + K e + c``.
+        force ``4 a sqrt(e) + K e + c`` (the table law has no phases).
 
     Returns
     -------
     float
         Upward elastic force of the ground on the container [N].
+
+    Examples
+    --------
+    >>> round(contact_elastic(1e-4, DropParams(), 1), 6)     # 6000 sqrt(1e-4)
+    60.0
     """
-    r = math.sqrt(e)
-    if phase == 1:
-        return p.a * r + p.K * e + p.b * e * e
-    return 4.0 * p.a * r + p.K * e + p.c
-
-
-def _spring(z: float, p: DropParams) -> float:
-    s = math.sqrt(z * z + p.l1 * p.l1)
-    return -4.0 * p.k * z * (s - p.l0) / s
+    return float(elastic_at(param_record(p), float(e), int(phase)))
 
 
 def forces(y, p: DropParams, mode: Mode, variant: str) -> Forces:
@@ -192,68 +362,8 @@ def forces(y, p: DropParams, mode: Mode, variant: str) -> Forces:
     >>> round(f.Zdd, 6), round(f.zdd, 6)    # free fall, springs unloaded: no relative motion
     (-9.81, 0.0)
     """
-    Z, Zd, z, zd = y[0], y[1], y[2], y[3]
-    g, M = p.g, p.M
-    sZ, sz = mode.sZ, mode.sz
-    # external forces on the container except its Coulomb friction
-    F_Z = -M * g - p.Ba * sZ * Zd * Zd
-    elastic = 0.0
-    phi_Z = 0.0
-    grips = mode.contact and (mode.grip or variant == "paper")
-    if grips:
-        elastic = contact_elastic(max(p.L0 - Z, 0.0), p, mode.phase)
-        F_Z += elastic - p.A * Zd - p.B * sZ * Zd * Zd
-        phi_Z = -p.Delta * sZ
-    if not p.payload:
-        if sZ == 0:
-            return Forces(0.0, 0.0, -F_Z, 0.0, elastic, 0.0, _normal(elastic, Zd, 0, -F_Z, p))
-        return Forces((F_Z + phi_Z) / M, 0.0, phi_Z, 0.0, elastic, 0.0,
-                      _normal(elastic, Zd, sZ, phi_Z, p) if grips else 0.0)
-    m = p.m
-    f = _spring(z, p)
-    P0 = f - p.alpha * zd  # internal force on the payload except its Coulomb friction
-    if variant == "consistent":
-        w, w_damp, w_gnd = wall_force(y, p, mode)
-        W_gnd = w if w_gnd else 0.0  # payload-ground force through the flattened wall
-        P0 += 0.0 if w_gnd else w  # or payload-container force
-        Q = -m * g + W_gnd  # external force on the payload besides the container's
-        if sz != 0:
-            phi_z = -p.delta * sz
-            if sZ != 0:
-                Zdd = (F_Z + phi_Z - P0 - phi_z) / M
-            else:
-                Zdd = 0.0
-                phi_Z = -(F_Z - P0 - phi_z)
-            zdd = (Q + P0 + phi_z) / m - Zdd
-        else:
-            zdd = 0.0
-            if sZ != 0:
-                Zdd = (F_Z + phi_Z + Q) / (M + m)
-            else:
-                Zdd = 0.0
-                phi_Z = -(F_Z + Q)
-            phi_z = m * Zdd - Q - P0
-        N = _normal(elastic, Zd, sZ, phi_Z, p) if grips else 0.0
-        return Forces(Zdd, zdd, phi_Z, phi_z, elastic, f, N, w, w_damp)
-    # variant "paper", as printed: one-way reaction f(z), payload inertia M + m
-    if sZ != 0:
-        Zdd = (F_Z + phi_Z - f) / M
-    else:
-        Zdd = 0.0
-        phi_Z = -(F_Z - f)
-    if sz != 0:
-        phi_z = -p.delta * sz
-        zdd = (-m * g + P0 + phi_z) / (M + m)
-    else:
-        zdd = 0.0
-        phi_z = m * g - P0
-    N = _normal(elastic, Zd, sZ, phi_Z, p) if grips else 0.0
-    return Forces(Zdd, zdd, phi_Z, phi_z, elastic, f, N)
-
-
-def _normal(elastic: float, Zd: float, sZ: int, phi_Z: float, p: DropParams) -> float:
-    """Normal force of the ground [N]: elastic, Stokes, Rayleigh and Coulomb parts."""
-    return elastic - p.A * Zd - p.B * sZ * Zd * Zd + phi_Z
+    fr = forces_at(_state(y), param_record(p), as_mode(mode), _variant(variant))
+    return Forces(*(float(x) for x in fr))
 
 
 def wall_penetration(y, p: DropParams, contact: bool) -> tuple[float, float, float, float]:
@@ -275,9 +385,7 @@ def wall_penetration(y, p: DropParams, contact: bool) -> tuple[float, float, flo
         geometric deflection ``e`` (0 out of contact) and ``d_top = z - c``; positive means
         penetration.
     """
-    c = p.clearance
-    e, e_dot = (p.L0 - y[0], -y[1]) if contact else (0.0, 0.0)
-    return e - c - y[2], e_dot - y[3], y[2] - c, y[3]
+    return tuple(float(x) for x in penetration_at(_state(y), param_record(p), bool(contact)))
 
 
 def wall_force(y, p: DropParams, mode: Mode) -> tuple[float, float, bool]:
@@ -300,14 +408,9 @@ def wall_force(y, p: DropParams, mode: Mode) -> tuple[float, float, bool]:
         payload and ground (bottom wall, container in contact) rather than between payload
         and container.
     """
-    if mode.wall == 0 or not p.payload:
-        return 0.0, 0.0, False
-    db, db_dot, dt, dt_dot = wall_penetration(y, p, mode.contact)
-    if mode.wall < 0:
-        damp = p.c_wall * db * db_dot
-        return p.k_wall * db + damp, damp, mode.contact
-    damp = p.c_wall * dt * dt_dot
-    return -(p.k_wall * dt + damp), damp, False
+    w, damp, gnd = wall_at(_state(y), param_record(p), as_mode(mode))
+    return float(w), float(damp), bool(gnd)
+
 
 def rhs(t: float, y, p: DropParams, mode: Mode, variant: str) -> list[float]:
     """Time derivative of the state ``y`` (see the module docstring) in a smooth segment.
@@ -333,30 +436,8 @@ def rhs(t: float, y, p: DropParams, mode: Mode, variant: str) -> list[float]:
     list of float
         ``dy/dt``, :data:`N_STATE` entries: ``Zd`` [m/s], ``Z''`` [m/s^2], ``zd`` [m/s],
         ``z''`` [m/s^2], the powers of the six dissipation channels and of the coupling
-        [W], ``Zd zd`` [m^2/s^2].
+        [W], ``Zd zd`` [m^2/s^2], the wall damping power [W] and 0 (``D_release``).
     """
-    Zd, zd = y[1], y[3]
-    fr = forces(y, p, mode, variant)
-    contact = mode.contact and (mode.grip or variant == "paper")
-    aZ = abs(Zd)
-    wall_power = 0.0
-    if variant == "consistent":
-        if mode.wall != 0 and p.payload:
-            db, db_dot, dt, dt_dot = wall_penetration(y, p, mode.contact)
-            wall_power = fr.wall_damping * (db_dot if mode.wall < 0 else dt_dot)
-    return [
-        Zd,
-        fr.Zdd,
-        zd,
-        fr.zdd,
-        p.A * Zd * Zd if contact else 0.0,
-        p.B * aZ * Zd * Zd if contact else 0.0,
-        -fr.phi_Z * Zd,
-        p.Ba * aZ * Zd * Zd,
-        p.alpha * zd * zd if p.payload else 0.0,
-        -fr.phi_z * zd if p.payload else 0.0,
-        -fr.spring * Zd if variant == "paper" else 0.0,
-        Zd * zd,
-        wall_power,
-        0.0,  # D_release: filled in exactly after the run (decel.model.energy.release_losses)
-    ]
+    out = np.zeros(N_STATE)
+    rhs_into(_state(y), param_record(p), as_mode(mode), _variant(variant), out)
+    return out.tolist()

@@ -1,10 +1,12 @@
-"""The events of the coupled model: the guards of a mode and the switch at each event.
+"""The events of the coupled model: the event table, its guards and the switch at each event.
 
-The model (:mod:`decel.model.equations`) is smooth between events. :class:`Switcher` gives,
-for the current :class:`~decel.model.equations.Mode`, the guard functions (positive while the
-segment is valid, crossing zero from above ends it) and the new mode when one fires (stick or
-slide at a turn, from the holding force [N] against ``Delta`` or ``delta`` [N]), as listed
-in :data:`EVENT_TABLE`.
+The model (:mod:`decel.model.equations`) is smooth between events. For the current
+:class:`~decel.model.equations.Mode`, :func:`guards_of` lists the guards (positive while the
+segment is valid, crossing zero from above ends it), :func:`guard_at` evaluates one and
+:func:`switch_at` gives the new mode when one fires (stick or slide at a turn, from the
+holding force [N] against ``Delta`` or ``delta`` [N]), as listed in :data:`EVENT_TABLE`.
+These are compiled (numba) and are what the drop engine runs; :func:`guards` and
+:func:`switch` are their Python face on a :class:`~decel.model.params.DropParams`.
 
 The solvers (:func:`decel.simulate`, :func:`decel.sweep`) stop exactly at each event and
 restart in the new mode, so no step straddles a kink of the right-hand side.
@@ -13,13 +15,21 @@ restart in the new mode, so no step straddles a kink of the right-hand side.
 from __future__ import annotations
 
 import math
+from enum import IntEnum
 from typing import NamedTuple
 
-from decel.model.equations import Mode, forces, wall_penetration
+import numpy as np
+
+from decel._jit import jit
+from decel.model.equations import _variant, as_mode, forces_at, penetration_at
+from decel.model.layout import GROUND_SHELL, Mode, State, param_record
 from decel.model.params import DropParams
 
-__all__ = ["Switcher", "sign", "EventRow", "EVENT_TABLE", "EVENT_KINDS", "LIFT_DEFLECTION"]
+__all__ = ["EventKind", "EventRow", "EVENT_TABLE", "EVENT_KINDS", "LIFT_DEFLECTION",
+           "REGRIP_AT_REST", "MAX_GUARDS", "sign", "direction", "guard_at", "guard_slope_at",
+           "guards_of", "container_turn", "payload_turn", "switch_at", "guards", "switch"]
 
+_Z, _ZD, _z, _zD = int(State.Z), int(State.Zd), int(State.z), int(State.zd)
 
 
 class EventRow(NamedTuple):
@@ -76,7 +86,80 @@ REGRIP_AT_REST = 1e-6
 EVENT_KINDS = tuple(row.kind for row in EVENT_TABLE)
 
 
-def sign(x: float) -> int:
+class EventKind(IntEnum):
+    """The events of the model, numbered in the order of :data:`decel.model.events.EVENT_TABLE`.
+
+    ``EventKind.Z_turn.label`` is the table's name (``"Z-turn"``).
+
+    Attributes
+    ----------
+    touch : int
+        0: the container reaches the ground, ``Z = L0`` [-].
+    lift : int
+        1: the container leaves the ground [-].
+    bottom : int
+        2: the deflection reached ``L0`` (terminal) [-].
+    phase : int
+        3: the deflection crosses ``e_c``, shell phase I <-> II [-].
+    Z_turn : int
+        4: the sliding container's velocity reaches zero [-].
+    Z_release : int
+        5: the stuck container's holding force reaches ``Delta`` [-].
+    z_turn : int
+        6: the sliding payload's relative velocity reaches zero [-].
+    z_release : int
+        7: the stuck payload's holding force reaches ``delta`` [-].
+    release, regrip : int
+        8, 9: the ground's force reaches zero / would push again (consistent) [-].
+    wall, wall_off : int
+        10, 11: the payload strikes / leaves a wall (consistent) [-].
+    crush : int
+        12: the deflection closes the rattle space, ``e = 2 clearance`` (terminal;
+        consistent, with a payload) [-].
+    label : str
+        The event's name in the table [-].
+    """
+
+    touch = 0
+    lift = 1
+    bottom = 2
+    phase = 3
+    Z_turn = 4
+    Z_release = 5
+    z_turn = 6
+    z_release = 7
+    release = 8
+    regrip = 9
+    wall = 10
+    wall_off = 11
+    crush = 12
+
+    @property
+    def label(self) -> str:
+        """The event's name in :data:`decel.model.events.EVENT_TABLE` [-]."""
+        return EVENT_KINDS[self.value]
+
+    @classmethod
+    def from_label(cls, label: str) -> EventKind:
+        """The kind whose table name is ``label`` (``"Z-turn"`` -> ``EventKind.Z_turn``)."""
+        return cls(EVENT_KINDS.index(label))
+
+
+
+#: most guards one mode has [-]
+MAX_GUARDS = len(EventKind)
+
+_TOUCH, _LIFT, _BOTTOM, _PHASE = (int(EventKind.touch), int(EventKind.lift),
+                                  int(EventKind.bottom), int(EventKind.phase))
+_ZTURN, _ZREL, _zTURN, _zREL = (int(EventKind.Z_turn), int(EventKind.Z_release),
+                                int(EventKind.z_turn), int(EventKind.z_release))
+_RELEASE, _REGRIP, _WALL, _WALL_OFF = (int(EventKind.release), int(EventKind.regrip),
+                                       int(EventKind.wall), int(EventKind.wall_off))
+_CRUSH = int(EventKind.crush)
+
+
+@jit()
+def sign(x):
     """+1 for ``x > 0``, else -1 (zero counts as negative: the sign of a sliding direction).
 
     Parameters
@@ -92,7 +175,8 @@ def sign(x: float) -> int:
     return 1 if x > 0.0 else -1
 
 
-def direction(v: float, current: int) -> int:
+@jit()
+def direction(v, current):
     """The sliding direction of velocity ``v``: its sign, or ``current`` when ``v`` is
     exactly 0 (a turn has just set it to zero: the direction the turn chose holds).
 
@@ -115,204 +199,265 @@ def direction(v: float, current: int) -> int:
     return current
 
 
-class Switcher:
-    """Guards of a mode and the decisions at its events (kept out of the pure model).
+@jit()
+def _with(mode, phase, sZ, sz, grip, wall, strike):
+    return Mode(mode.contact, phase, sZ, sz, grip, wall, strike)
+
+
+@jit()
+def guard_at(kind, y, par, mode, paper):
+    """Value of guard ``kind`` (an :class:`EventKind` code) at state ``y`` in ``mode``:
+    positive while the segment is valid [m, m/s or N, by :data:`EVENT_TABLE`]."""
+    if kind == _TOUCH:
+        return y[_Z] - par.L0
+    if kind == _LIFT:
+        return par.L0 - y[_Z]
+    if kind == _BOTTOM:
+        return y[_Z]
+    if kind == _CRUSH:
+        return 2.0 * par.clearance - (par.L0 - y[_Z])
+    if kind == _PHASE:
+        s = 1.0 if mode.phase == 1 else -1.0
+        return s * (par.e_c - (par.L0 - y[_Z]))
+    if kind == _ZTURN:
+        return mode.sZ * y[_ZD]
+    if kind == _zTURN:
+        return mode.sz * y[_zD]
+    if kind == _WALL:
+        pen = penetration_at(y, par, mode.contact)
+        return -max(pen[0], pen[2])
+    if kind == _WALL_OFF:
+        pen = penetration_at(y, par, mode.contact)
+        return pen[0] if mode.wall < 0 else pen[2]
+    if kind == _REGRIP:
+        # the normal force the ground would exert if it pushed, with the sign terms of the
+        # current velocity (its direction)
+        gripping = _with(mode, mode.phase, direction(y[_ZD], mode.sZ), mode.sz, True,
+                         mode.wall, mode.strike)
+        return -forces_at(y, par, gripping, paper).ground
+    fr = forces_at(y, par, mode, paper)
+    if kind == _RELEASE:
+        return fr.ground
+    if kind == _ZREL:
+        return par.Delta - abs(fr.phi_Z)
+    return par.delta - abs(fr.phi_z)
+
+
+@jit()
+def guard_slope_at(kind, y, f, par, mode):
+    """Time derivative of guard ``kind`` at state ``y`` with derivative ``f``, for the guards
+    of lengths and speeds (exact: they are linear in the state); NaN for the force guards,
+    whose derivative is not at hand [guard unit / s]."""
+    if kind == _TOUCH or kind == _BOTTOM or kind == _CRUSH:
+        return y[_ZD]
+    if kind == _LIFT:
+        return -y[_ZD]
+    if kind == _PHASE:
+        return y[_ZD] if mode.phase == 1 else -y[_ZD]
+    if kind == _ZTURN:
+        return mode.sZ * f[_ZD]
+    if kind == _zTURN:
+        return mode.sz * f[_zD]
+    if kind == _WALL or kind == _WALL_OFF:
+        pen = penetration_at(y, par, mode.contact)
+        bottom = -y[_ZD] - y[_zD] if mode.contact else -y[_zD]  # d/dt of e - c - z
+        if kind == _WALL:
+            return -bottom if pen[0] >= pen[2] else -y[_zD]
+        return bottom if mode.wall < 0 else y[_zD]
+    return math.nan
+
+
+@jit()
+def guards_of(par, mode, paper, kinds):
+    """The guards of ``mode`` (:class:`EventKind` codes written into ``kinds``, at least
+    :data:`MAX_GUARDS` long), in the order of :data:`EVENT_TABLE` but for the contact
+    guards first; returns their number [-]."""
+    n = 0
+    if mode.contact:
+        kinds[n] = _LIFT
+        kinds[n + 1] = _BOTTOM
+        n += 2
+        if par.ground_law == GROUND_SHELL and not math.isinf(par.e_c):
+            kinds[n] = _PHASE
+            n += 1
+        if not paper and par.payload:
+            kinds[n] = _CRUSH
+            n += 1
+        if not paper:
+            kinds[n] = _RELEASE if mode.grip else _REGRIP
+            n += 1
+    else:
+        kinds[n] = _TOUCH
+        n += 1
+    if mode.sZ == 0:
+        kinds[n] = _ZREL
+        n += 1
+    elif (mode.contact and mode.grip and (par.Delta > 0.0 or par.B > 0.0)) or par.Ba > 0.0:
+        kinds[n] = _ZTURN
+        n += 1
+    if par.payload and par.delta > 0.0:
+        kinds[n] = _zREL if mode.sz == 0 else _zTURN
+        n += 1
+    if not paper and par.payload:
+        kinds[n] = _WALL if mode.wall == 0 else _WALL_OFF
+        n += 1
+    return n
+
+
+@jit()
+def container_turn(y, par, mode, paper):
+    """New ``sZ`` when the container's velocity reaches zero (``y[Zd] == 0``).
+
+    In contact with ``Delta > 0``: 0 (stick) if the force that holds it is at most
+    ``Delta``, else the direction the net force drives it. Otherwise the sign of its
+    acceleration (``-mode.sZ`` if that is exactly zero) [-]."""
+    if mode.contact and mode.grip and par.Delta > 0.0:
+        held = forces_at(y, par, _with(mode, mode.phase, 0, mode.sz, mode.grip, mode.wall,
+                                       mode.strike), paper).phi_Z
+        return 0 if abs(held) <= par.Delta else -sign(held)
+    acc = forces_at(y, par, _with(mode, mode.phase, 1, mode.sz, mode.grip, mode.wall,
+                                  mode.strike), paper).Zdd
+    return sign(acc) if acc != 0.0 else -mode.sZ
+
+
+@jit()
+def payload_turn(y, par, mode, paper):
+    """New ``sz`` when the payload's relative velocity reaches zero (``y[zd] == 0``):
+    with ``delta > 0`` 0 (stick) if the holding force is at most ``delta``, else the
+    direction the net force drives it; otherwise the sign of its relative acceleration
+    (``-mode.sz`` if that is exactly zero); always 1 without a payload [-]."""
+    if not par.payload:
+        return 1
+    if par.delta > 0.0:
+        held = forces_at(y, par, _with(mode, mode.phase, mode.sZ, 0, mode.grip, mode.wall,
+                                       mode.strike), paper).phi_z
+        return 0 if abs(held) <= par.delta else -sign(held)
+    acc = forces_at(y, par, _with(mode, mode.phase, mode.sZ, 1, mode.grip, mode.wall,
+                                  mode.strike), paper).zdd
+    return sign(acc) if acc != 0.0 else -mode.sz
+
+
+@jit()
+def switch_at(kind, y, par, mode, paper):
+    """The mode after event ``kind`` at state ``y`` and the event as it is reported.
+
+    ``y[Zd]`` (``Z-turn``, a ``regrip`` at rest) or ``y[zd]`` (``z-turn``) is set to 0 in
+    place. A ``release`` at zero deflection is the ``lift`` it coincides with (reported as
+    such). For the terminal events (``bottom``, ``crush``) the mode is returned unchanged:
+    the driver stops there and says why.
+
+    Returns
+    -------
+    tuple
+        ``(mode, kind)``: the new :class:`Mode` and the :class:`EventKind` code reported.
+    """
+    if kind == _TOUCH:
+        return Mode(True, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), kind
+    if kind == _LIFT:
+        return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), kind
+    if kind == _PHASE:
+        return _with(mode, 3 - mode.phase, mode.sZ, mode.sz, mode.grip, mode.wall,
+                     mode.strike), kind
+    if kind == _ZTURN:
+        y[_ZD] = 0.0
+        return _with(mode, mode.phase, container_turn(y, par, mode, paper), mode.sz,
+                     mode.grip, mode.wall, mode.strike), kind
+    if kind == _ZREL:
+        sZ = -sign(forces_at(y, par, mode, paper).phi_Z)
+        return _with(mode, mode.phase, sZ, mode.sz, mode.grip, mode.wall, mode.strike), kind
+    if kind == _zTURN:
+        y[_zD] = 0.0
+        return _with(mode, mode.phase, mode.sZ, payload_turn(y, par, mode, paper), mode.grip,
+                     mode.wall, mode.strike), kind
+    if kind == _zREL:
+        sz = -sign(forces_at(y, par, mode, paper).phi_z)
+        return _with(mode, mode.phase, mode.sZ, sz, mode.grip, mode.wall, mode.strike), kind
+    if kind == _RELEASE:
+        if par.L0 - y[_Z] <= LIFT_DEFLECTION * par.L0:  # at e = 0: a plain lift
+            return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), _LIFT
+        if mode.sZ == 0:  # stuck on the ground, released: the ground's force fell
+            sZ = 1  # through zero, the rest lift it: upwards
+        else:
+            sZ = direction(y[_ZD], mode.sZ)
+        return _with(mode, mode.phase, sZ, mode.sz, False, mode.wall, mode.strike), kind
+    if kind == _REGRIP:
+        gripping = _with(mode, mode.phase, mode.sZ, mode.sz, True, mode.wall, mode.strike)
+        if abs(y[_ZD]) <= REGRIP_AT_REST * par.V0:  # at rest: a turn as well
+            y[_ZD] = 0.0
+            sZ = container_turn(y, par, gripping, paper)
+        else:
+            sZ = direction(y[_ZD], mode.sZ)
+        return _with(gripping, mode.phase, sZ, mode.sz, True, mode.wall, mode.strike), kind
+    if kind == _WALL:
+        pen = penetration_at(y, par, mode.contact)
+        if abs(pen[0]) <= abs(pen[2]):
+            return _with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, -1, pen[1]), kind
+        return _with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, 1, pen[3]), kind
+    if kind == _WALL_OFF:
+        return _with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, 0, 0.0), kind
+    return mode, kind  # bottom, crush: terminal
+
+
+# ----------------------------------------------------------------------------- Python face
+def guards(y, p: DropParams, mode: Mode, variant: str) -> dict[str, float]:
+    """The guards of ``mode`` and their values at state ``y``.
 
     Parameters
     ----------
+    y : sequence of float
+        The state [m, m/s, m, m/s, ...].
     p : DropParams
         The drop.
+    mode : Mode
+        The current mode.
     variant : str
-        ``"paper"`` or ``"consistent"`` (:mod:`decel.model.equations`) [-].
+        ``"paper"`` or ``"consistent"`` [-].
 
-    Attributes
-    ----------
-    p : DropParams
-        The drop.
-    variant : str
-        The model variant [-].
+    Returns
+    -------
+    dict of str to float
+        Event name (:data:`EVENT_KINDS`) -> its guard at ``y``, positive while the segment
+        is valid [m, m/s or N].
+
+    Examples
+    --------
+    >>> g = guards([0.2, -1.0, 0.0, 0.0], DropParams(), Mode(False, 1, -1, -1), "consistent")
+    >>> sorted(g), round(g["touch"], 6)
+    (['touch', 'wall', 'z-turn'], 0.05)
     """
+    yy = np.asarray(y, dtype=float).ravel()
+    par, md, paper = param_record(p), as_mode(mode), _variant(variant)
+    kinds = np.zeros(MAX_GUARDS, dtype=np.int64)
+    n = guards_of(par, md, paper, kinds)
+    return {EVENT_KINDS[k]: float(guard_at(k, yy, par, md, paper)) for k in kinds[:n]}
 
-    def __init__(self, p: DropParams, variant: str):
-        self.p, self.variant = p, variant
 
-    def container_turn(self, y, mode: Mode) -> int:
-        """New ``sZ`` when the container's velocity reaches zero (``y[1] == 0``).
+def switch(kind: str, y, p: DropParams, mode: Mode, variant: str) -> tuple[Mode, str, list]:
+    """The mode after event ``kind`` at state ``y`` (:func:`switch_at`).
 
-        In contact with ``Delta > 0``: 0 (stick) if the force that holds it is at most
-        ``Delta``, else the direction the net force drives it. Otherwise the sign of its
-        acceleration (``-mode.sZ`` if that is exactly zero).
+    Parameters
+    ----------
+    kind : str
+        The event, one of :data:`EVENT_KINDS` [-].
+    y : sequence of float
+        The state at the event [m, m/s, m, m/s, ...].
+    p : DropParams
+        The drop.
+    mode : Mode
+        The mode before the event.
+    variant : str
+        ``"paper"`` or ``"consistent"`` [-].
 
-        Parameters
-        ----------
-        y : sequence of float
-            The state at the turn [m, m/s, m, m/s, ...].
-        mode : Mode
-            The mode before the turn.
-
-        Returns
-        -------
-        int
-            +1, -1 or 0 (stuck) [-].
-        """
-        p = self.p
-        if mode.contact and mode.grip and p.Delta > 0.0:
-            held = forces(y, p, mode._replace(sZ=0), self.variant).phi_Z
-            return 0 if abs(held) <= p.Delta else -sign(held)
-        acc = forces(y, p, mode._replace(sZ=1), self.variant).Zdd
-        return sign(acc) if acc != 0.0 else -mode.sZ
-
-    def payload_turn(self, y, mode: Mode) -> int:
-        """New ``sz`` when the payload's relative velocity reaches zero (``y[3] == 0``).
-
-        With ``delta > 0``: 0 (stick) if the force that holds it is at most ``delta``, else
-        the direction the net force drives it. Otherwise the sign of its relative
-        acceleration (``-mode.sz`` if that is exactly zero); always 1 without a payload.
-
-        Parameters
-        ----------
-        y : sequence of float
-            The state at the turn [m, m/s, m, m/s, ...].
-        mode : Mode
-            The mode before the turn.
-
-        Returns
-        -------
-        int
-            +1, -1 or 0 (stuck) [-].
-        """
-        p = self.p
-        if not p.payload:
-            return 1
-        if p.delta > 0.0:
-            held = forces(y, p, mode._replace(sz=0), self.variant).phi_z
-            return 0 if abs(held) <= p.delta else -sign(held)
-        acc = forces(y, p, mode._replace(sz=1), self.variant).zdd
-        return sign(acc) if acc != 0.0 else -mode.sz
-
-    def guards(self, mode: Mode):
-        """The guards of ``mode``, as listed in :data:`EVENT_TABLE`.
-
-        Parameters
-        ----------
-        mode : Mode
-            The current mode.
-
-        Returns
-        -------
-        list of (str, callable)
-            ``(kind, g)`` pairs; ``g(y)`` of a state ``y`` is positive while the segment is
-            valid, in [m] (``touch``, ``lift``, ``bottom``, ``phase``), [m/s] (``Z-turn``,
-            ``z-turn``) or [N] (``Z-release``, ``z-release``).
-        """
-        p, var = self.p, self.variant
-        out = []
-        if mode.contact:
-            out.append(("lift", lambda y: p.L0 - y[0]))
-            out.append(("bottom", lambda y: y[0]))
-            if not math.isinf(p.e_c):
-                s = 1.0 if mode.phase == 1 else -1.0
-                out.append(("phase", lambda y: s * (p.e_c - (p.L0 - y[0]))))
-            if var == "consistent" and p.payload:
-                out.append(("crush", lambda y: 2.0 * p.clearance - (p.L0 - y[0])))
-            if var == "consistent" and mode.grip:
-                out.append(("release", lambda y: forces(y, p, mode, var).ground))
-            elif var == "consistent":
-                out.append(("regrip", lambda y: -self.normal_if_gripping(y, mode)))
-        else:
-            out.append(("touch", lambda y: y[0] - p.L0))
-        if mode.sZ == 0:
-            out.append(("Z-release", lambda y: p.Delta - abs(forces(y, p, mode, var).phi_Z)))
-        elif (mode.contact and mode.grip and (p.Delta > 0.0 or p.B > 0.0)) or p.Ba > 0.0:
-            sZ = mode.sZ
-            out.append(("Z-turn", lambda y: sZ * y[1]))
-        if p.payload and p.delta > 0.0:
-            if mode.sz == 0:
-                out.append(("z-release", lambda y: p.delta - abs(forces(y, p, mode, var).phi_z)))
-            else:
-                sz = mode.sz
-                out.append(("z-turn", lambda y: sz * y[3]))
-        if var == "consistent" and p.payload:
-            if mode.wall == 0:
-                out.append(("wall", lambda y: -max(wall_penetration(y, p, mode.contact)[0::2])))
-            else:
-                k = 0 if mode.wall < 0 else 2
-                out.append(("wall-off", lambda y: wall_penetration(y, p, mode.contact)[k]))
-        return out
-
-    def normal_if_gripping(self, y, mode: Mode) -> float:
-        """Normal force [N] the ground would exert at ``y`` if it pushed (the guard of
-        ``regrip``), with the sign terms taken from the current velocity (its direction,
-        :func:`direction`).
-
-        Parameters
-        ----------
-        y : sequence of float
-            The state [m, m/s, m, m/s, ...].
-        mode : Mode
-            The current (off-the-ground) mode.
-
-        Returns
-        -------
-        float
-            ``C_el - A Zd - B Zd|Zd| - Delta sign(Zd)`` at the geometric deflection [N].
-        """
-        sZ = direction(y[1], mode.sZ)
-        return forces(y, self.p, mode._replace(grip=True, sZ=sZ), self.variant).ground
-
-    def switch(self, kind: str, y, mode: Mode) -> Mode | None:
-        """The mode after event ``kind`` at state ``y`` (changed in place where a velocity is
-        set to zero at a turn); ``None`` for a terminal event (``"bottom"``, ``"crush"``).
-
-        Parameters
-        ----------
-        kind : str
-            The event that fired, one of :data:`EVENT_KINDS` [-].
-        y : list of float
-            The state at the event [m, m/s, m, m/s, ...]; ``y[1]`` (``Z-turn``) or
-            ``y[3]`` (``z-turn``) is set to 0.0 in place.
-        mode : Mode
-            The mode before the event.
-
-        Returns
-        -------
-        Mode or None
-            The mode after the event; None after ``"bottom"`` or ``"crush"``.
-        """
-        if kind == "touch":
-            return Mode(True, 1, sign(y[1]), mode.sz, True, mode.wall)
-        if kind == "lift":
-            return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
-        if kind == "release":
-            if self.p.L0 - y[0] <= LIFT_DEFLECTION * self.p.L0:  # at e = 0: a plain lift
-                return Mode(False, 1, sign(y[1]), mode.sz, True, mode.wall)
-            released = mode._replace(grip=False)
-            if mode.sZ == 0:  # stuck on the ground, released: the ground's force fell
-                return released._replace(sZ=1)  # through zero, the rest lift it: upwards
-            return released._replace(sZ=direction(y[1], mode.sZ))
-        if kind == "regrip":
-            gripping = mode._replace(grip=True)
-            if abs(y[1]) <= REGRIP_AT_REST * self.p.V0:  # at rest: a turn as well
-                y[1] = 0.0
-                return gripping._replace(sZ=self.container_turn(y, gripping))
-            return gripping._replace(sZ=direction(y[1], mode.sZ))
-        if kind == "wall":
-            db, _, dt, _ = wall_penetration(y, self.p, mode.contact)
-            return mode._replace(wall=-1 if abs(db) <= abs(dt) else 1)
-        if kind == "wall-off":
-            return mode._replace(wall=0)
-        if kind in ("bottom", "crush"):
-            return None  # terminal: the contact model no longer applies (the driver says why)
-        if kind == "phase":
-            return mode._replace(phase=3 - mode.phase)
-        if kind == "Z-turn":
-            y[1] = 0.0
-            return mode._replace(sZ=self.container_turn(y, mode))
-        if kind == "Z-release":
-            return mode._replace(sZ=-sign(forces(y, self.p, mode, self.variant).phi_Z))
-        if kind == "z-turn":
-            y[3] = 0.0
-            return mode._replace(sz=self.payload_turn(y, mode))
-        if kind == "z-release":
-            return mode._replace(sz=-sign(forces(y, self.p, mode, self.variant).phi_z))
-        raise AssertionError(kind)  # pragma: no cover
+    Returns
+    -------
+    tuple
+        ``(mode, kind, y)``: the new :class:`Mode`, the event as reported (a ``release`` at
+        zero deflection is a ``lift``) and the state after the switch (a velocity set to 0
+        at a turn).
+    """
+    if kind not in EVENT_KINDS:
+        raise ValueError(f"kind = {kind!r}: must be one of {EVENT_KINDS}")
+    yy = np.array(y, dtype=float).ravel()
+    new, code = switch_at(EVENT_KINDS.index(kind), yy, param_record(p), as_mode(mode),
+                          _variant(variant))
+    return as_mode(new), EVENT_KINDS[int(code)], yy.tolist()

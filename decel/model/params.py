@@ -17,7 +17,7 @@ from dataclasses import dataclass, fields, replace
 from decel import _validate as v
 from decel.constants import G
 
-__all__ = ["DropParams", "impact_speed", "UNITS"]
+__all__ = ["DropParams", "impact_speed", "UNITS", "GROUND_LAWS", "WALL_LAWS", "TABLE_POINTS"]
 
 #: unit of every field of :class:`DropParams`
 UNITS = {
@@ -48,6 +48,12 @@ UNITS = {
 }
 
 _PAYLOAD_STARTS = ("equilibrium", "unloaded")
+#: the ground's contact laws: the paper's shell energies (``a``, ``K``, ``b``, ``c``, ``e_c``)
+#: or a tabulated elastic force curve (``ground_table``)
+GROUND_LAWS = ("shell", "table")
+#: the payload-wall contact laws: Hunt and Crossley's ``k_wall d + c_wall d d'``
+WALL_LAWS = ("hunt-crossley",)
+TABLE_POINTS = 64  # most points of a tabulated ground force curve [-]
 _H_DEFAULT = 2.0  # drop height behind the default impact speed [m]
 
 
@@ -160,6 +166,18 @@ class DropParams:
     c_wall : float
         Hunt-Crossley damping of the payload-wall contact [N s/m^2], >= 0: the damping
         force ``c_wall d d'`` vanishes at zero penetration (Hunt and Crossley 1975).
+    ground_law : str
+        The ground's elastic contact law [-]: ``"shell"`` (default, the paper's energies
+        with ``a``, ``K``, ``b``, ``c`` and ``e_c``) or ``"table"`` (the force curve
+        ``ground_table``; ``a``, ``b``, ``c``, ``K`` and ``e_c`` are then not read, and
+        there is no phase change).
+    ground_table : tuple of (float, float)
+        For ``ground_law="table"``: points ``(e, F)`` of the elastic force ``F`` [N] at
+        deflection ``e`` [m], ``e`` strictly increasing from 0, ``F >= 0``, 2 to
+        ``TABLE_POINTS`` (64) points; linear between points and beyond the last (its last
+        slope); its energy is the exact integral. Empty for the shell law.
+    wall_law : str
+        The payload-wall contact law [-]: ``"hunt-crossley"`` (``k_wall``, ``c_wall``).
 
     Examples
     --------
@@ -199,6 +217,9 @@ class DropParams:
     payload_height: float = 0.13
     k_wall: float = 1.0e6
     c_wall: float = 1.0e5
+    ground_law: str = "shell"
+    ground_table: tuple = ()
+    wall_law: str = "hunt-crossley"
 
     @property
     def clearance(self) -> float:
@@ -220,7 +241,10 @@ class DropParams:
                 f"e_c [m] = {self.e_c!r}: must be a real number > 0 (or inf)") from None
         if math.isnan(e_c) or e_c <= 0.0:
             raise ValueError(f"e_c [m] = {self.e_c!r}: must be > 0 (or inf for no phase II)")
-        if self.a == 0.0 and self.b == 0.0 and self.K == 0.0:
+        v.choice("ground_law", self.ground_law, GROUND_LAWS)
+        v.choice("wall_law", self.wall_law, WALL_LAWS)
+        self._check_table()
+        if self.ground_law == "shell" and self.a == 0.0 and self.b == 0.0 and self.K == 0.0:
             raise ValueError("a, b, K: at least one contact stiffness must be > 0")
         if self.payload and self.l1 < self.l0:
             raise ValueError(
@@ -236,6 +260,35 @@ class DropParams:
         v.choice("payload_start", self.payload_start, _PAYLOAD_STARTS)
         if not isinstance(self.payload, bool):
             raise ValueError(f"payload = {self.payload!r}: must be True or False")
+
+    def _check_table(self) -> None:
+        table = self.ground_table
+        if self.ground_law != "table":
+            if table != ():
+                raise ValueError(f"ground_table = {table!r}: only read with "
+                                 f"ground_law='table' (ground_law = {self.ground_law!r})")
+            return
+        try:
+            pts = [(float(e), float(F)) for e, F in table]
+        except (TypeError, ValueError):
+            raise ValueError("ground_table: must be pairs (e [m], F [N])") from None
+        if not 2 <= len(pts) <= TABLE_POINTS:
+            raise ValueError(f"ground_table: {len(pts)} points; need 2 to {TABLE_POINTS}")
+        if pts[0][0] != 0.0:
+            raise ValueError(f"ground_table e [m] = {pts[0][0]!r}: the first point must be "
+                             "at e = 0")
+        for (e0, _), (e1, F1) in zip(pts, pts[1:]):
+            if not math.isfinite(e1) or e1 <= e0:
+                raise ValueError(f"ground_table e [m] = {e1!r}: must be finite and "
+                                 f"increase strictly (after {e0!r})")
+        for e, F in pts:
+            if not math.isfinite(F) or F < 0.0:
+                raise ValueError(f"ground_table F [N] = {F!r} at e [m] = {e!r}: must be "
+                                 "finite and >= 0")
+        if pts[-1][1] == 0.0 and pts[-2][1] == 0.0:
+            raise ValueError("ground_table F [N]: the curve ends flat at 0; the ground "
+                             "would not stop the container")
+        object.__setattr__(self, "ground_table", tuple(pts))
 
     def replace(self, **changes) -> DropParams:
         """``dataclasses.replace`` with a clear error for an unknown field name.

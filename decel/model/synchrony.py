@@ -13,77 +13,58 @@ motion), read at ``T`` by linear interpolation (``S'`` vanishes at ``T``, so thi
 accurate to second order). Where the payload has not reached its second turning point by
 the end of the run, the integral is reported as not available (``None`` / a False mask),
 never guessed.
+
+:func:`synchronism_at` is the compiled rule the engine runs on its samples;
+:func:`synchronism` runs it on sample arrays.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = ["SyncTracker", "synchronism", "Z_RESOLUTION"]
+from decel._jit import jit
+
+__all__ = ["synchronism", "synchronism_at", "Z_RESOLUTION"]
 
 
 Z_RESOLUTION = 1e-6  # smallest relative travel [m] between two counted turning points
 
 
-class SyncTracker:
-    """Streaming form: feed samples ``(t, zd, S, z)`` in order; ``T`` and ``value`` appear at
-    the second turning point of ``zd`` (the batched sweep does the same per lane).
+@jit()
+def synchronism_at(t, zd, S, z, n):
+    """``(T, value)`` [s, m^2/s] from the first ``n`` samples (NaN, NaN if incomplete).
 
-    Attributes
+    Parameters
     ----------
-    turns : int
-        Turning points of the payload counted so far [-] (at most 2).
-    T : float or None
-        Time of the second turning point [s]; None until it is reached.
-    value : float or None
-        The synchronism integral ``S`` at ``T`` [m^2/s]; None until ``T`` is reached.
-    prev_zd : float
-        Relative payload velocity of the previous sample [m/s].
-    t_a, zd_a, S_a : float
-        Time [s], relative velocity [m/s] and integral [m^2/s] of the previous sample.
-    z_ref : float or None
-        Payload position at the first sample or at the last counted turning point [m];
-        None before the first sample.
+    t, zd, S, z : numpy.ndarray
+        Sample times [s], the relative payload velocity [m/s], the integral ``S``
+        [m^2/s] and the relative payload position [m].
+    n : int
+        Number of samples read [-].
+
+    Returns
+    -------
+    tuple of float
+        The time of the second turning point [s] and ``S`` there [m^2/s].
     """
-
-    def __init__(self) -> None:
-        self.prev_zd = 0.0  # zd of the previous sample
-        self.t_a = self.zd_a = self.S_a = 0.0  # the previous sample
-        self.z_ref: float | None = None  # z at the start or at the last counted turn
-        self.turns = 0
-        self.T: float | None = None
-        self.value: float | None = None
-
-    def feed(self, t: float, zd: float, S: float, z: float) -> None:
-        """Take the next sample; ignored once ``T`` is known.
-
-        Parameters
-        ----------
-        t : float
-            Time of the sample [s], not before the previous one.
-        zd : float
-            Payload velocity relative to the container [m/s].
-        S : float
-            The state entry ``S = int Z' z' dt`` [m^2/s].
-        z : float
-            Payload position relative to the container [m].
-        """
-        if self.T is not None:
-            return
-        if self.z_ref is None:
-            self.z_ref = z
-        if self.prev_zd != 0.0 and (zd == 0.0 or (zd > 0.0) != (self.prev_zd > 0.0)) and abs(
-                z - self.z_ref) >= Z_RESOLUTION:
-            self.turns += 1
-            self.z_ref = z
-            if self.turns == 2:
-                frac = 1.0 if zd == 0.0 else self.zd_a / (self.zd_a - zd)
-                self.T = self.t_a + (t - self.t_a) * frac
-                self.value = self.S_a + (S - self.S_a) * frac
-        self.prev_zd = zd
-        self.t_a, self.zd_a, self.S_a = t, zd, S
+    prev = 0.0
+    t_a = zd_a = S_a = 0.0
+    z_ref = z[0] if n > 0 else 0.0
+    turns = 0
+    for i in range(n):
+        if prev != 0.0 and (zd[i] == 0.0 or (zd[i] > 0.0) != (prev > 0.0)) and abs(
+                z[i] - z_ref) >= Z_RESOLUTION:
+            turns += 1
+            z_ref = z[i]
+            if turns == 2:
+                frac = 1.0 if zd[i] == 0.0 else zd_a / (zd_a - zd[i])
+                return t_a + (t[i] - t_a) * frac, S_a + (S[i] - S_a) * frac
+        prev = zd[i]
+        t_a, zd_a, S_a = t[i], zd[i], S[i]
+    return math.nan, math.nan
 
 
 def synchronism(t: Sequence[float], zd: Sequence[float], S: Sequence[float],
@@ -120,7 +101,8 @@ def synchronism(t: Sequence[float], zd: Sequence[float], S: Sequence[float],
     if z is None:  # positions not given: integrate the velocity (trapezoid)
         tt, vv = np.asarray(t, dtype=float), np.asarray(zd, dtype=float)
         z = np.concatenate([[0.0], np.cumsum(0.5 * (vv[1:] + vv[:-1]) * np.diff(tt))])
-    tr = SyncTracker()
-    for a, b, c, d in zip(t, zd, S, z):
-        tr.feed(float(a), float(b), float(c), float(d))
-    return tr.T, tr.value
+    arrs = [np.ascontiguousarray(x, dtype=float).ravel() for x in (t, zd, S, z)]
+    T, value = synchronism_at(*arrs, arrs[0].size)
+    if math.isnan(T):
+        return None, None
+    return float(T), float(value)

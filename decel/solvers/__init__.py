@@ -1,16 +1,15 @@
 """Solving the model: the Dormand-Prince stepper, one drop, and many drops.
 
-- :mod:`decel.solvers.stepper`: an explicit Dormand-Prince 5(4) integrator of one smooth
-  segment with guard events (the same method and step control as scipy's ``RK45``);
+- :mod:`decel.solvers.stepper`: the compiled Dormand-Prince 5(4) step, its dense output and
+  the location of events on it (the method and step control of scipy's ``RK45``);
 - :mod:`decel.solvers.drop`: :func:`simulate`, the event-driven integration of one drop, and
   its :class:`DropResult`;
 - :mod:`decel.solvers.peaks`: refinement of the peak accelerations between steps;
 - :mod:`decel.solvers.sweeps`: :func:`sweep` and :func:`sweep_points`, many drops at once on
   the compiled kernel (:mod:`decel.solvers.kernel`);
-- :mod:`decel.solvers.kernel`: the same event-driven algorithm compiled with numba, for one
+- :mod:`decel.solvers.kernel`: the compiled drivers of the event-driven algorithm, for one
   drop and for many (threads over the cores, or chunks on any executor);
-- :mod:`decel.solvers.settings`: the contract of both paths (parameter order, event and
-  status vocabularies, solver constants);
+- :mod:`decel.solvers.settings`: the solver's vocabularies (events, statuses) and constants;
 - :mod:`decel.solvers.naive`: plain ``solve_ivp`` with ``sign()`` terms, for comparison.
 """
 
@@ -23,11 +22,7 @@ from decel.solvers.drop import (
     initial_state,
     simulate,
 )
-from decel.solvers.stepper import (
-    SegmentResult,
-    SolverError,
-    integrate_segment,
-)
+from decel.solvers.stepper import SolverError
 from decel.solvers.sweeps import (
     SweepResult,
     sweep,
@@ -36,8 +31,6 @@ from decel.solvers.sweeps import (
 
 __all__ = [
     "SolverError",
-    "integrate_segment",
-    "SegmentResult",
     "simulate",
     "DropResult",
     "Segment",

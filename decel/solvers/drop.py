@@ -1,10 +1,12 @@
 """Event-driven simulation of one drop: :func:`simulate` and its :class:`DropResult`.
 
-The model (:mod:`decel.model.equations`) is smooth between events; this driver integrates one smooth
-segment at a time (:func:`decel.solvers.stepper.integrate_segment`), stops exactly at the event,
-switches the discrete :class:`~decel.model.equations.Mode` and restarts, by the event table of
-:mod:`decel.model.events`. So no step straddles a kink of the right-hand side and the Coulomb terms
-never chatter.
+The model (:mod:`decel.model.equations`) is smooth between events; the compiled engine
+(:func:`decel.solvers.kernel.run_drop`) integrates one smooth segment at a time, stops exactly
+at the event, switches the discrete :class:`~decel.model.equations.Mode` and restarts, by the
+event table of :mod:`decel.model.events`. So no step straddles a kink of the right-hand side
+and the Coulomb terms never chatter. :func:`simulate` is its validating Python face: it checks
+the inputs, allocates the buffers, runs the kernel and assembles an immutable
+:class:`DropResult`.
 """
 
 from __future__ import annotations
@@ -17,32 +19,21 @@ from types import MappingProxyType
 import numpy as np
 
 from decel import _validate as v
-from decel.model.energy import budget, release_losses
-from decel.model.equations import N_STATE, VARIANTS, Mode, forces, rhs, wall_penetration
-from decel.model.events import Switcher
+from decel.model.energy import budget, fill_release
+from decel.model.equations import VARIANTS, Mode
+from decel.model.events import EventKind
+from decel.model.layout import MODE_DTYPE, N_STATE, Count, param_record
 from decel.model.params import DropParams
-from decel.model.synchrony import synchronism
 from decel.solvers import kernel
-from decel.solvers.peaks import refine_peak
-from decel.solvers.settings import (
-    RTOL_DEFAULT,
-    RTOL_RANGE,
-    SETTINGS,
-    EventKind,
-    Status,
-    guard_family,
-    guard_scale,
-    param_array,
-    tolerance_scale,
-)
-from decel.solvers.stepper import SolverError, integrate_segment
+from decel.solvers.peaks import refine_peaks
+from decel.solvers.settings import RTOL_DEFAULT, RTOL_RANGE, Status, tolerance_scale
+from decel.solvers.stepper import SolverError
 from decel.springs import equilibrium
 
 __all__ = ["simulate", "DropResult", "Segment", "Event", "SolverError", "initial_state",
-           "check_start", "ENGINES"]
+           "check_start"]
 
-ENGINES = ("compiled", "reference")  # the two paths of simulate [-]
-_SAMPLE_CAPACITY = 4096  # first size of the compiled path's sample buffers (grown as needed)
+_SAMPLE_CAPACITY = 4096  # first size of the kernel's sample buffers (grown as needed) [-]
 
 
 @dataclass(frozen=True)
@@ -242,7 +233,6 @@ def simulate(
     rtol: float = RTOL_DEFAULT,
     atol_scale: float | None = None,
     max_step: float = math.inf,
-    engine: str = "compiled",
 ) -> DropResult:
     """Simulate one drop from t = 0 (impact, or ``gap`` above it) to ``t_end``.
 
@@ -262,10 +252,6 @@ def simulate(
         energy, ...; :func:`decel.solvers.settings.tolerance_scale`); default ``rtol``.
     max_step : float
         Largest step [s].
-    engine : str
-        ``"compiled"`` (default: the numba kernel :mod:`decel.solvers.kernel`) or
-        ``"reference"`` (the readable Python path of this module); both take the same steps
-        and agree to 1e-9 (tests/test_kernel.py).
 
     Returns
     -------
@@ -290,108 +276,16 @@ def simulate(
         raise ValueError(f"params = {params!r}: must be a decel.DropParams")
     t_end = v.positive("t_end", t_end, "s")
     v.choice("variant", variant, VARIANTS)
-    v.choice("engine", engine, ENGINES)
     rtol = v.in_range("rtol", rtol, *RTOL_RANGE, "-")
     atol_rel = rtol if atol_scale is None else v.positive("atol_scale", atol_scale, "-")
     max_step = v.positive("max_step", max_step, "s") if max_step != math.inf else math.inf
     check_start(params, variant, initial_state(params)[2])
-    if engine == "compiled":
-        return _simulate_compiled(params, t_end, variant, rtol, atol_rel, max_step)
-    return _simulate_reference(params, t_end, variant, rtol, atol_rel, max_step)
-
-
-def _simulate_reference(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropResult:
-    """The readable path: segments by :func:`decel.solvers.stepper.integrate_segment`."""
-    y = initial_state(p)
-    atol_v = [atol_rel * s for s in tolerance_scale(p).tolist()]
-    sw = Switcher(p, variant)
-    contact = p.gap == 0.0
-    mode = Mode(contact, 1, -1, 1)
-    mode = mode._replace(sz=sw.payload_turn(y, mode))
-
-    # A contact segment starting at e = 0 has a sqrt(t) kink in its acceleration: the error
-    # estimate of a normal first step misses it by orders of magnitude, so such a segment
-    # starts with a step of rtol * 0.1 s (steps then grow up to 10x each; measured in
-    # tests/test_drop.py: the energy drift falls from ~450 rtol to ~25 rtol).
-    h_touch = rtol * SETTINGS.touch_time
-    weight = (p.M + (p.m if p.payload else 0.0)) * p.g  # the scale of force guards [N]
-    band = SETTINGS.guard_band * rtol  # guards on their boundary, per unit of scale [-]
-    t, h = 0.0, (h_touch if contact else None)
-    prev = None  # the event that started the current segment (an EventKind)
-    ts: list[float] = []
-    ys: list[list[float]] = []
-    seg_of: list[int] = []
-    segments: list[Segment] = []
-    events: list[Event] = []
-    nfev = nsteps = zero_run = 0
-    while True:
-        if len(segments) >= SETTINGS.max_segments:
-            raise SolverError(f"t = {t:.9g} s: {Status.too_many_segments.message}")
-        named = sw.guards(mode)
-        codes = [EventKind.from_label(kind) for kind, _ in named]
-        seg = integrate_segment(
-            lambda tt, yy, mode=mode: rhs(tt, yy, p, mode, variant), t, y, t_end, rtol=rtol,
-            atol=atol_v, guards=[g for _, g in named], h0=h, max_step=max_step,
-            n_err=SETTINGS.error_components,
-            fire_below=[band * guard_scale(code, p.L0, p.V0, weight) for code in codes],
-            boundary=[prev is not None and guard_family(code) == guard_family(prev)
-                      for code in codes],
-        )
-        nfev += seg.nfev
-        nsteps += seg.nsteps
-        ts.extend(seg.ts)
-        ys.extend(seg.ys)
-        seg_of.extend([len(segments)] * len(seg.ts))
-        t_new = seg.ts[-1] if seg.ts else t  # no samples: violated at its start
-        segments.append(Segment(t, t_new, mode))
-        zero_run = zero_run + 1 if t_new == t else 0
-        if zero_run > SETTINGS.max_zero_segments:
-            raise SolverError(f"t = {t:.9g} s: {Status.zeno.message}")
-        if seg.fired is None:
-            break
-        kind = named[seg.fired][0]
-        y = list(seg.ys[-1]) if seg.ys else y
-        new = sw.switch(kind, y, mode)
-        if kind == "release" and new is not None and not new.contact:
-            kind = "lift"  # a release at zero deflection is the lift it coincides with
-        mode = new
-        if mode is None and kind == "crush":
-            raise SolverError(f"t = {t_new:.9g} s: {Status.crushed.message} "
-                              f"(clearance = {p.clearance:g} m)")
-        if mode is None:
-            raise SolverError(f"t = {t_new:.9g} s: {Status.bottomed_out.message} "
-                              f"(L0 = {p.L0:g} m)")
-        events.append(Event(t_new, kind, _strike_speed(p, y, mode) if kind == "wall" else None))
-        prev = EventKind.from_label(kind)
-        t, h = t_new, seg.h
-        if kind == "touch":
-            h = min(h, h_touch)
-    return _assemble(p, variant, ts, ys, seg_of, segments, events, nfev, nsteps)
-
-
-def _assemble(p, variant, ts, ys, seg_of, segments, events, nfev, nsteps) -> DropResult:
-    Y = np.array(ys, dtype=float).T
-    released = np.array([segments[k].mode.contact and not segments[k].mode.grip
-                         for k in seg_of], dtype=bool)
-    if released.any():
-        Y[13] = release_losses(Y[0], released, np.asarray(seg_of), p)
-    n = Y.shape[1]
-    Zdd, zdd, fc, ph, gf, wf = (np.empty(n) for _ in range(6))
-    for i in range(n):
-        mode = segments[seg_of[i]].mode
-        fr = forces(ys[i], p, mode, variant)
-        Zdd[i], zdd[i], fc[i], gf[i], wf[i] = fr.Zdd, fr.zdd, fr.elastic, fr.ground, fr.wall
-        ph[i] = mode.phase if mode.contact and (mode.grip or variant == "paper") else 0
-    peak_Z = refine_peak(p, variant, ts, seg_of, ys, segments, Zdd, payload=False)
-    peak_z = refine_peak(p, variant, ts, seg_of, ys, segments, Zdd + zdd, payload=True)
-    sync_T, sync = synchronism(ts, Y[3], Y[11], Y[2])
-    return _result(p, variant, np.array(ts), Y, Zdd, zdd, fc, gf, wf, ph, tuple(segments),
-                   tuple(events), peak_Z, peak_z, sync_T, sync, nfev, nsteps)
+    return _simulate(params, t_end, variant, rtol, atol_rel, max_step)
 
 
 def _result(p, variant, t, Y, Zdd, zdd, fc, gf, wf, ph, segments, events, peak_Z, peak_z,
             sync_T, sync, nfev, nsteps) -> DropResult:
-    """The immutable :class:`DropResult` of either path."""
+    """The immutable :class:`DropResult`."""
     energy = budget(Y, p, variant)
     phase = np.asarray(ph).astype(int)
     acc = Zdd + zdd
@@ -407,9 +301,10 @@ def _result(p, variant, t, Y, Zdd, zdd, fc, gf, wf, ph, segments, events, peak_Z
     )
 
 
-def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropResult:
-    """The compiled path: :func:`decel.solvers.kernel.run_drop`, buffers grown as needed."""
-    par = param_array(p)
+def _simulate(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropResult:
+    """:func:`decel.solvers.kernel.run_drop`, buffers grown as needed, then the samples'
+    forces, release losses, refined peaks and synchronism, by the same compiled code."""
+    par = param_record(p)
     y0 = np.array(initial_state(p))
     atol = atol_rel * tolerance_scale(p)
     paper = variant == "paper"
@@ -418,8 +313,8 @@ def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) 
     while True:
         ts, ys = np.empty(cap), np.empty((cap, N_STATE))
         seg_of, seg_t = np.empty(cap, dtype=np.int64), np.empty((cap, 2))
-        seg_mode, ev_t = np.empty((cap, 6), dtype=np.int64), np.empty(cap)
-        ev_kind, counts = np.empty(cap, dtype=np.int64), np.zeros(5, dtype=np.int64)
+        seg_mode, ev_t = np.zeros(cap, dtype=MODE_DTYPE), np.empty(cap)
+        ev_kind, counts = np.empty(cap, dtype=np.int64), np.zeros(len(Count), dtype=np.int64)
         ev_speed = np.empty(cap)
         status, t_fail = kernel.run_drop(par, y0, paper, t_end, rtol, atol, max_step, no_eval,
                                          ts, ys, seg_of, seg_t, seg_mode, ev_t, ev_kind,
@@ -431,16 +326,15 @@ def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) 
         where = (f" (L0 = {p.L0:g} m)" if status == Status.bottomed_out else
                  f" (clearance = {p.clearance:g} m)" if status == Status.crushed else "")
         raise SolverError(f"t = {t_fail:.9g} s: {Status(status).message}{where}")
-    n, n_g, n_e, nfev, nsteps = (int(c) for c in counts)
+    n, n_g, n_e = (int(counts[c]) for c in (Count.samples, Count.segments, Count.events))
+    nfev, nsteps = int(counts[Count.nfev]), int(counts[Count.nsteps])
     ts, ys, seg_of = ts[:n], ys[:n], seg_of[:n]
-    kernel.fill_release(par, ys, seg_of, seg_mode, n)
+    fill_release(par, ys, seg_of, seg_mode, n)
     Zdd, zdd, fc, ph, gf, wf = kernel.sample_forces(par, paper, ys, seg_of, seg_mode, n)
     acc = Zdd + zdd
-    peak_Z, peak_z = kernel.refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc)
+    peak_Z, peak_z = refine_peaks(par, paper, ts, ys, seg_of, seg_mode, n, Zdd, acc)
     T, S = kernel.synchronism_of(ts, ys, n)
-    segments = tuple(Segment(float(seg_t[i, 0]), float(seg_t[i, 1]),
-                             Mode(bool(seg_mode[i, 0]), int(seg_mode[i, 1]), int(seg_mode[i, 2]),
-                                  int(seg_mode[i, 3]), bool(seg_mode[i, 4]), int(seg_mode[i, 5])))
+    segments = tuple(Segment(float(seg_t[i, 0]), float(seg_t[i, 1]), _mode(seg_mode[i]))
                      for i in range(n_g))
     events = tuple(Event(float(ev_t[i]), EventKind(int(ev_kind[i])).label,
                          None if math.isnan(ev_speed[i]) else float(ev_speed[i]))
@@ -450,7 +344,7 @@ def _simulate_compiled(p: DropParams, t_end, variant, rtol, atol_rel, max_step) 
                    None if math.isnan(S) else float(S), nfev, nsteps)
 
 
-def _strike_speed(p: DropParams, y, mode: Mode) -> float:
-    """Speed [m/s] at which the payload meets the wall of ``mode.wall`` (after the switch)."""
-    _, db_dot, _, dt_dot = wall_penetration(y, p, mode.contact)
-    return float(db_dot if mode.wall < 0 else dt_dot)
+def _mode(row) -> Mode:
+    """The :class:`Mode` of one record of the kernel's ``seg_mode``."""
+    return Mode(bool(row["contact"]), int(row["phase"]), int(row["sZ"]), int(row["sz"]),
+                bool(row["grip"]), int(row["wall"]), float(row["strike"]))

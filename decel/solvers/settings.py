@@ -1,8 +1,7 @@
-"""The contract shared by the two paths of a drop: the reference and the compiled kernel.
+"""The solver's contract: its vocabularies and constants, each written once.
 
-- :data:`PARAM_FIELDS` and the indices ``I_<field>``: the parameters of a drop as one float
-  array, derived once from :class:`~decel.model.params.DropParams` (:func:`param_array`);
-- :class:`EventKind`: the event vocabulary, the rows of :data:`decel.model.events.EVENT_TABLE`;
+- :class:`EventKind` (from :mod:`decel.model.events`): the event vocabulary, the rows of
+  :data:`decel.model.events.EVENT_TABLE`;
 - :class:`Status`: the failure vocabulary, a code and a message per reason (as diffrax's
   ``RESULTS``);
 - :data:`SETTINGS`: the solver constants (first contact step, Zeno limit, refinement,
@@ -12,133 +11,22 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from enum import IntEnum
 
 import numpy as np
 
-from decel.model.events import EVENT_KINDS
-from decel.model.params import UNITS, DropParams
+from decel._jit import jit
+from decel.model.events import EventKind
+from decel.model.params import DropParams
 from decel.model.synchrony import Z_RESOLUTION
 
-__all__ = ["PARAM_FIELDS", "param_array", "EventKind", "Status", "Settings", "SETTINGS",
+__all__ = ["EventKind", "Status", "Settings", "SETTINGS",
            "guard_scale", "guard_family", "parabola_dips",
            "tolerance_scale", "tolerance_scales", "RTOL_DEFAULT", "RTOL_RANGE"]
 
-#: the numeric fields of DropParams in declaration order, then the payload flag (1.0 / 0.0)
-PARAM_FIELDS: tuple[str, ...] = tuple(
-    f.name for f in fields(DropParams) if f.name in UNITS) + ("payload",)
-_INDEX = {name: i for i, name in enumerate(PARAM_FIELDS)}
-I_M = _INDEX["M"]
-I_m = _INDEX["m"]
-I_k = _INDEX["k"]
-I_l0 = _INDEX["l0"]
-I_l1 = _INDEX["l1"]
-I_L0 = _INDEX["L0"]
-I_a = _INDEX["a"]
-I_b = _INDEX["b"]
-I_c = _INDEX["c"]
-I_e_c = _INDEX["e_c"]
-I_K = _INDEX["K"]
-I_A = _INDEX["A"]
-I_B = _INDEX["B"]
-I_Delta = _INDEX["Delta"]
-I_Ba = _INDEX["Ba"]
-I_alpha = _INDEX["alpha"]
-I_delta = _INDEX["delta"]
-I_V0 = _INDEX["V0"]
-I_gap = _INDEX["gap"]
-I_g = _INDEX["g"]
-I_h_wall = _INDEX["h_wall"]
-I_payload_height = _INDEX["payload_height"]
-I_k_wall = _INDEX["k_wall"]
-I_c_wall = _INDEX["c_wall"]
-I_payload = _INDEX["payload"]
-
 RTOL_DEFAULT = 1e-8  # default relative tolerance of simulate and sweep [-]
 RTOL_RANGE = (0.0, 0.1)  # open interval of accepted relative tolerances [-]
-
-
-def param_array(p: DropParams) -> np.ndarray:
-    """The parameters of ``p`` as a float array in the order of :data:`PARAM_FIELDS`.
-
-    Parameters
-    ----------
-    p : DropParams
-        The drop.
-
-    Returns
-    -------
-    numpy.ndarray
-        ``len(PARAM_FIELDS)`` floats in SI units (the payload flag as 1.0 or 0.0).
-
-    Examples
-    --------
-    >>> from decel.model import DropParams
-    >>> a = param_array(DropParams(k=2000.0))
-    >>> a[PARAM_FIELDS.index("k")], a[-1]
-    (np.float64(2000.0), np.float64(1.0))
-    """
-    return np.array([float(getattr(p, name)) for name in PARAM_FIELDS])
-
-
-class EventKind(IntEnum):
-    """The events of the model, numbered in the order of :data:`decel.model.events.EVENT_TABLE`.
-
-    ``EventKind.Z_turn.label`` is the table's name (``"Z-turn"``).
-
-    Attributes
-    ----------
-    touch : int
-        0: the container reaches the ground, ``Z = L0`` [-].
-    lift : int
-        1: the container leaves the ground [-].
-    bottom : int
-        2: the deflection reached ``L0`` (terminal) [-].
-    phase : int
-        3: the deflection crosses ``e_c``, shell phase I <-> II [-].
-    Z_turn : int
-        4: the sliding container's velocity reaches zero [-].
-    Z_release : int
-        5: the stuck container's holding force reaches ``Delta`` [-].
-    z_turn : int
-        6: the sliding payload's relative velocity reaches zero [-].
-    z_release : int
-        7: the stuck payload's holding force reaches ``delta`` [-].
-    release, regrip : int
-        8, 9: the ground's force reaches zero / would push again (consistent) [-].
-    wall, wall_off : int
-        10, 11: the payload strikes / leaves a wall (consistent) [-].
-    crush : int
-        12: the deflection closes the rattle space, ``e = 2 clearance`` (terminal;
-        consistent, with a payload) [-].
-    label : str
-        The event's name in the table [-].
-    """
-
-    touch = 0
-    lift = 1
-    bottom = 2
-    phase = 3
-    Z_turn = 4
-    Z_release = 5
-    z_turn = 6
-    z_release = 7
-    release = 8
-    regrip = 9
-    wall = 10
-    wall_off = 11
-    crush = 12
-
-    @property
-    def label(self) -> str:
-        """The event's name in :data:`decel.model.events.EVENT_TABLE` [-]."""
-        return EVENT_KINDS[self.value]
-
-    @classmethod
-    def from_label(cls, label: str) -> EventKind:
-        """The kind whose table name is ``label`` (``"Z-turn"`` -> ``EventKind.Z_turn``)."""
-        return cls(EVENT_KINDS.index(label))
 
 
 class Status(IntEnum):
@@ -202,7 +90,7 @@ _MESSAGES = {
 
 @dataclass(frozen=True, kw_only=True)
 class Settings:
-    """Solver constants shared by the reference path and the compiled kernel.
+    """Solver constants of the compiled engine, each once with its unit.
 
     Attributes
     ----------
@@ -278,9 +166,10 @@ _FORCE_GUARDS = (5, 7, 8, 9)  # Z_release, z_release, release, regrip
 #: the event kinds in families of one quantity each (touch and lift, the turns and
 #: releases of a body, release and regrip, wall and wall-off): the guards of the event that
 #: started a segment sit on their boundary there
-_FAMILIES = (0, 0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7)
+_FAMILIES = np.array([0, 0, 1, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7], dtype=np.int64)
 
 
+@jit()
 def guard_family(kind: int) -> int:
     """The family of event ``kind`` (an :class:`EventKind` code): kinds of one family
     watch one quantity from its two sides (``touch`` and ``lift``; ``release`` and
@@ -299,12 +188,11 @@ def guard_family(kind: int) -> int:
     return _FAMILIES[kind]
 
 
+@jit()
 def parabola_dips(g0: float, gm: float, g1: float) -> bool:
     """Whether a guard positive at a step's ends may dip below zero inside it: the parabola
     through its values at the start, midpoint and end has an interior minimum no more than
     its own curvature above zero.
-
-    Plain arithmetic on floats, so that the compiled kernel compiles this same function.
 
     Parameters
     ----------
@@ -327,10 +215,9 @@ def parabola_dips(g0: float, gm: float, g1: float) -> bool:
     return g0 - slope * slope / (4.0 * curv) <= 0.5 * curv
 
 
+@jit()
 def guard_scale(kind: int, L0: float, V0: float, weight: float) -> float:
     """The scale of guard ``kind`` (an :class:`EventKind` code) in its own unit.
-
-    Plain arithmetic on floats, so that the compiled kernel compiles this same function.
 
     Parameters
     ----------

@@ -1,32 +1,35 @@
-"""An explicit Dormand-Prince 5(4) integrator for one smooth segment, with guard events.
+"""The Dormand-Prince 5(4) stepper of one smooth segment and its event location, compiled.
 
 The coupled model is smooth only between events (contact on/off, shell phase change,
-Coulomb stick/slip). :func:`integrate_segment` integrates ``y' = fun(t, y)`` from ``t0``
-until ``t_end`` or until one of the *guards* ``g_i(y)`` -- functions that stay positive while
-the segment's mode is valid -- crosses zero from above (direction -1, terminal). The event
-time is found on the method's 4th-order dense output and the state there is then reached by
-a true Runge-Kutta step, so no step ever straddles a kink.
+Coulomb stick/slip, wall strikes). Within a segment the engine (:mod:`decel.solvers.kernel`)
+takes error-controlled steps of :func:`dp_step`; a guard (:mod:`decel.model.events`) that
+changes sign in a step, or dips below zero inside it (:func:`dip_on_step`), is located on the
+step's 4th-order dense output (:func:`dp_dense`) by Brent's method (:func:`root_on_step`),
+and the state there is reached by true steps (:func:`step_to`), so no step ever straddles a
+kink.
 
-It is the same method, error norm and step-size control as ``scipy.integrate.RK45``
-(Dormand & Prince 1980; Hairer, Norsett & Wanner, *Solving ODEs I*, II.4-5), written on
-plain Python floats because the model has only a handful of components: per step this costs
-a fraction of ``solve_ivp``'s array overhead. ``tests/test_integrate.py`` checks it against
-``solve_ivp`` and closed forms.
+It is the method, error norm and step-size control of ``scipy.integrate.RK45`` (Dormand &
+Prince 1980; Hairer, Norsett & Wanner, *Solving ODEs I*, II.4-5) and the root finder of
+``scipy.optimize.brentq``, written on plain floats and arrays so that numba compiles them
+(``tests/test_integrate.py`` holds them against ``solve_ivp``, ``brentq`` and closed forms).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 
-from scipy.optimize import brentq
+import numpy as np
 
-from decel.solvers.settings import SETTINGS, parabola_dips
+from decel._jit import jit
+from decel.model.equations import rhs_into
+from decel.model.events import guard_at
+from decel.model.layout import N_STATE
+from decel.solvers.settings import SETTINGS, Status, guard_family, guard_scale, parabola_dips
 
-__all__ = ["SegmentResult", "integrate_segment", "SolverError", "dp_step", "dp_dense", "DP_A",
-           "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR", "MAX_FACTOR", "ORDER_EXP",
-           "LAST_STEP_SLACK", "GOLDEN"]
+__all__ = ["SolverError", "DP_A", "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR",
+           "MAX_FACTOR", "ORDER_EXP", "LAST_STEP_SLACK", "GOLDEN", "dp_step", "dp_dense",
+           "error_norm", "root_on_step", "dip_on_step", "step_to", "first_step",
+           "guard_offsets", "violated_at_start"]
 
 # Dormand-Prince 5(4) tableau (identical to scipy.integrate.RK45)
 DP_C = (0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0)
@@ -57,6 +60,27 @@ ORDER_EXP = -1.0 / 5.0  # exponent of the error in the step-size update (order 4
 LAST_STEP_SLACK = 1e-6  # a step this close (relative) to the end is stretched to it [-]
 
 
+GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio of the grazing check [-]
+
+_N = N_STATE
+_A = np.zeros((7, 6))
+for _i, _row in enumerate(DP_A):
+    for _j, _x in enumerate(_row):
+        _A[_i, _j] = _x
+_B = np.array(DP_B)
+_E = np.array(DP_E)
+_P = np.array(DP_P)
+_NERR = SETTINGS.error_components
+_MAX_STEPS = SETTINGS.max_steps
+_ROOT_ITERS = SETTINGS.root_iterations
+_ROOT_XTOL = SETTINGS.root_xtol
+_ROOT_RTOL = 4.0 * np.finfo(float).eps  # scipy brentq's default rtol [-]
+_GUARD_BAND = SETTINGS.guard_band
+_DIP_ITERS = SETTINGS.dip_iterations
+_OK, _STEPS, _UNDERFLOW, _NONFINITE = (int(Status.success), int(Status.too_many_steps),
+                                       int(Status.step_underflow), int(Status.non_finite))
+
+
 class SolverError(RuntimeError):
     """The integration could not continue; the message says at which time and why.
 
@@ -67,349 +91,148 @@ class SolverError(RuntimeError):
     """
 
 
-@dataclass(frozen=True)
-class SegmentResult:
-    """Output of one segment: accepted step points, end state and which guard fired.
 
-    Attributes
-    ----------
-    ts : list of float
-        Accepted times [s], ``ts[0] = t0``; the last is ``t_end`` or the event time.
-    ys : list of list of float
-        States at ``ts`` [state units]; ``ys[-1]`` is the state at the segment's end.
-    fired : int or None
-        Index of the guard that ended the segment, None if ``t_end`` was reached [-].
-    h : float
-        Last step size tried [s] (a good first step for the next segment).
-    nfev : int
-        Right-hand-side evaluations [-].
-    nsteps : int
-        Accepted steps [-].
-    """
-
-    ts: list[float]  # accepted times [s], ts[0] = t0
-    ys: list[list[float]]  # states at ts
-    fired: int | None  # index of the guard that ended the segment, None if t_end reached
-    h: float  # last step size tried [s] (a good first step for the next segment)
-    nfev: int  # right-hand-side evaluations
-    nsteps: int  # accepted steps
+@jit()
+def dp_step(y, f0, h, par, mode, paper, K, ynew, err, tmp):
+    """One Dormand-Prince step of size ``h`` [s] from ``y`` (derivative ``f0``): fills the
+    stages ``K`` (7 x N_STATE; ``K[0] = f0``, ``K[6]`` the derivative at ``ynew``), the new
+    state ``ynew`` and the error estimate ``err``; ``tmp`` is scratch."""
+    K[0, :] = f0
+    for s in range(1, 6):
+        for j in range(_N):
+            acc = 0.0
+            for q in range(s):
+                acc += _A[s, q] * K[q, j]
+            tmp[j] = y[j] + h * acc
+        rhs_into(tmp, par, mode, paper, K[s])
+    for j in range(_N):
+        ynew[j] = y[j] + h * (_B[0] * K[0, j] + _B[2] * K[2, j] + _B[3] * K[3, j]
+                              + _B[4] * K[4, j] + _B[5] * K[5, j])
+    rhs_into(ynew, par, mode, paper, K[6])
+    for j in range(_N):
+        err[j] = h * (_E[0] * K[0, j] + _E[2] * K[2, j] + _E[3] * K[3, j] + _E[4] * K[4, j]
+                      + _E[5] * K[5, j] + _E[6] * K[6, j])
 
 
-def dp_step(fun, t, y, f0, h):
-    """One Dormand-Prince step: returns (y_new, f_new, err, K).
-
-    The stage sums are unrolled over ``zip`` (the readable form is
-    ``y + h * sum_q A[s][q] K[q]``) because this loop is the integrator's hot path.
-
-    Parameters
-    ----------
-    fun : callable
-        Right-hand side ``fun(t, y)``, a list of floats [state units / s].
-    t : float
-        Time at the start of the step [s].
-    y : sequence of float
-        State at ``t`` [state units].
-    f0 : sequence of float
-        ``fun(t, y)`` [state units / s] (reused, not re-evaluated).
-    h : float
-        Step size [s].
-
-    Returns
-    -------
-    y_new : list of float
-        5th-order state at ``t + h`` [state units].
-    f_new : list of float
-        ``fun(t + h, y_new)`` [state units / s] (the first stage of the next step).
-    err : list of float
-        Estimate of the local error of ``y_new`` (5th minus 4th order) [state units].
-    K : tuple of list of float
-        The seven stage derivatives [state units / s], for :func:`dp_dense`.
-    """
-    (a10,), (a20, a21), (a30, a31, a32), (a40, a41, a42, a43), (
-        a50, a51, a52, a53, a54) = DP_A[1:]
-    b0, _, b2, b3, b4, b5 = DP_B
-    e0, _, e2, e3, e4, e5, e6 = DP_E
-    c = DP_C
-    k0 = f0
-    k1 = fun(t + c[1] * h, [yj + h * a10 * q0 for yj, q0 in zip(y, k0)])
-    k2 = fun(t + c[2] * h, [yj + h * (a20 * q0 + a21 * q1) for yj, q0, q1 in zip(y, k0, k1)])
-    k3 = fun(t + c[3] * h, [yj + h * (a30 * q0 + a31 * q1 + a32 * q2)
-                            for yj, q0, q1, q2 in zip(y, k0, k1, k2)])
-    k4 = fun(t + c[4] * h, [yj + h * (a40 * q0 + a41 * q1 + a42 * q2 + a43 * q3)
-                            for yj, q0, q1, q2, q3 in zip(y, k0, k1, k2, k3)])
-    k5 = fun(t + h, [yj + h * (a50 * q0 + a51 * q1 + a52 * q2 + a53 * q3 + a54 * q4)
-                     for yj, q0, q1, q2, q3, q4 in zip(y, k0, k1, k2, k3, k4)])
-    y_new = [yj + h * (b0 * q0 + b2 * q2 + b3 * q3 + b4 * q4 + b5 * q5)
-             for yj, q0, q2, q3, q4, q5 in zip(y, k0, k2, k3, k4, k5)]
-    k6 = fun(t + h, y_new)
-    err = [h * (e0 * q0 + e2 * q2 + e3 * q3 + e4 * q4 + e5 * q5 + e6 * q6)
-           for q0, q2, q3, q4, q5, q6 in zip(k0, k2, k3, k4, k5, k6)]
-    return y_new, k6, err, (k0, k1, k2, k3, k4, k5, k6)
+@jit()
+def dp_dense(y, K, h, s, out):
+    """Dense-output state at fraction ``s`` in [0, 1] of a step (4th order) into ``out``."""
+    w0 = s * (_P[0, 0] + s * (_P[0, 1] + s * (_P[0, 2] + s * _P[0, 3])))
+    w2 = s * (_P[2, 0] + s * (_P[2, 1] + s * (_P[2, 2] + s * _P[2, 3])))
+    w3 = s * (_P[3, 0] + s * (_P[3, 1] + s * (_P[3, 2] + s * _P[3, 3])))
+    w4 = s * (_P[4, 0] + s * (_P[4, 1] + s * (_P[4, 2] + s * _P[4, 3])))
+    w5 = s * (_P[5, 0] + s * (_P[5, 1] + s * (_P[5, 2] + s * _P[5, 3])))
+    w6 = s * (_P[6, 0] + s * (_P[6, 1] + s * (_P[6, 2] + s * _P[6, 3])))
+    for j in range(_N):
+        out[j] = y[j] + h * (w0 * K[0, j] + w2 * K[2, j] + w3 * K[3, j]
+                             + w4 * K[4, j] + w5 * K[5, j] + w6 * K[6, j])
 
 
-def dp_dense(y, K, h, s):
-    """Dense-output state at fraction ``s`` in [0, 1] of a step of size ``h`` from ``y``.
-
-    Parameters
-    ----------
-    y : sequence of float
-        State at the start of the step [state units].
-    K : sequence of sequence of float
-        The seven stage derivatives of the step (:func:`dp_step`) [state units / s].
-    h : float
-        Step size [s].
-    s : float
-        Fraction of the step [-], in [0, 1].
-
-    Returns
-    -------
-    list of float
-        The 4th-order interpolated state at ``t + s h`` [state units].
-    """
-    w0, _, w2, w3, w4, w5, w6 = (
-        s * (P[0] + s * (P[1] + s * (P[2] + s * P[3]))) for P in DP_P
-    )
-    k0, _, k2, k3, k4, k5, k6 = K
-    return [yj + h * (w0 * q0 + w2 * q2 + w3 * q3 + w4 * q4 + w5 * q5 + w6 * q6)
-            for yj, q0, q2, q3, q4, q5, q6 in zip(y, k0, k2, k3, k4, k5, k6)]
+@jit()
+def error_norm(err, atol, rtol, y, ynew):
+    """RMS of the error over the first ``SETTINGS.error_components`` entries, each scaled
+    by ``atol + rtol max(|y|, |ynew|)`` (scipy's norm) [-]; <= 1 accepts the step."""
+    acc = 0.0
+    for j in range(_NERR):
+        sc = atol[j] + rtol * max(abs(y[j]), abs(ynew[j]))
+        acc += (err[j] / sc) ** 2
+    return math.sqrt(acc / _NERR)
 
 
-def integrate_segment(
-    fun: Callable[[float, Sequence[float]], list[float]],
-    t0: float,
-    y0: Sequence[float],
-    t_end: float,
-    *,
-    rtol: float,
-    atol: Sequence[float],
-    guards: Sequence[Callable[[Sequence[float]], float]] = (),
-    h0: float | None = None,
-    max_step: float = math.inf,
-    max_steps: int = 1_000_000,
-    n_err: int | None = None,
-    fire_below: Sequence[float] | None = None,
-    boundary: Sequence[bool] | None = None,
-) -> SegmentResult:
-    """Integrate ``y' = fun(t, y)`` from ``t0`` to ``t_end`` or to the first guard crossing.
-
-    Parameters
-    ----------
-    fun : callable
-        Right-hand side ``fun(t, y)``, returns a list of floats [state units / s].
-    t0 : float
-        Start time [s].
-    y0 : sequence of float
-        Initial state [state units].
-    t_end : float
-        End time [s], ``t_end > t0``.
-    rtol : float
-        Relative tolerance [-].
-    atol : sequence of float
-        Absolute tolerance per component [state units].
-    guards : sequence of callable, optional
-        Functions of the state, positive while the segment is valid [any unit]. A guard
-        that is not positive at ``t0`` is armed only once it has become positive (unless
-        ``fire_below`` says it fires at once). An armed guard fires where it reaches zero:
-        at a step's end, or inside a step whose ends are positive when the step's dense
-        output dips below zero (the grazing check, :func:`_dip`).
-    h0 : float, optional
-        First step [s]; chosen from the initial derivative when None.
-    max_step : float, optional
-        Largest step [s].
-    max_steps : int, optional
-        Limit on accepted steps [-].
-    n_err : int, optional
-        Only the first ``n_err`` components enter the error norm (default: all, as
-        scipy's RK45). The others are quadratures that ride on the steps without steering
-        them, as SUNDIALS CVODES does by default for its quadrature variables
-        (``errconQ`` off) [-].
-    fire_below : sequence of float, optional
-        Per guard, a band ``tol > 0`` [the guard's unit]: a guard below ``-tol`` at ``t0``
-        fires at ``t0`` (the segment has zero length; the most violated relative to its
-        band wins); one in ``[-tol, 0]`` is on its boundary and is watched from the start
-        as ``guard + tol`` until it has been positive. Default: none fires at the start,
-        and a guard not positive at ``t0`` is armed once positive.
-    boundary : sequence of bool, optional
-        With ``fire_below``: per guard, whether it belongs to the event that started the
-        segment (it sits on its boundary): not positive at ``t0``, it is watched shifted
-        to start at ``+tol`` (it fires when it falls by more than ``tol``) until it has
-        been positive; it never fires at ``t0``.
-
-    Returns
-    -------
-    SegmentResult
-        The last entry of ``ys`` is the state at the segment's end.
-
-    Raises
-    ------
-    ValueError
-        If ``fun`` or ``atol`` do not have the length of ``y0``.
-    SolverError
-        More than ``max_steps`` steps, a step size that underflows the time, or a
-        non-finite state or derivative.
-
-    Examples
-    --------
-    >>> r = integrate_segment(lambda t, y: [y[1], -y[0]], 0.0, [1.0, 0.0], 10.0,
-    ...                       rtol=1e-10, atol=[1e-12, 1e-12], guards=[lambda y: y[0]])
-    >>> round(r.ts[-1], 9), r.fired    # first zero of cos(t) is pi/2
-    (1.570796327, 0)
-    """
-    n = len(y0)
-    m = n if n_err is None else int(n_err)
-    y = [float(x) for x in y0]
-    t = float(t0)
-    f = fun(t, y)
-    nfev = 1
-    if len(f) != n or len(atol) != n:
-        raise ValueError(f"fun returned {len(f)} and atol has {len(atol)} components; "
-                         f"the state has {n}")
-    if h0 is None:
-        scale = [atol[j] + rtol * abs(y[j]) for j in range(m)]
-        d0 = math.sqrt(sum((y[j] / scale[j]) ** 2 for j in range(m)) / m)
-        d1 = math.sqrt(sum((f[j] / scale[j]) ** 2 for j in range(m)) / m)
-        h0 = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
-        h0 = min(h0, t_end - t)
-    h = min(h0, max_step, t_end - t)
-    g_prev = [g(y) for g in guards]
-    ts, ys = [t], [y]
-    if fire_below is not None:
-        on_edge = list(boundary) if boundary is not None else [False] * len(guards)
-        violated = [(g_prev[i] / tol, i) for i, tol in enumerate(fire_below)
-                    if g_prev[i] < -tol and not on_edge[i]]
-        if violated:  # the mode holds for no time: a segment without samples
-            return SegmentResult([], [], min(violated)[1], h, nfev, 0)
-        # a guard on its boundary is watched from the start, shifted to start at +tol; any
-        # other in [-tol, 0] is shifted by tol
-        offs = [(tol - g0 if g0 <= 0.0 else 0.0) if edge else
-                (tol if -tol <= g0 <= 0.0 else 0.0)
-                for g0, tol, edge in zip(g_prev, fire_below, on_edge)]
-        g_prev = [g0 + off for g0, off in zip(g_prev, offs)]
-        raw = list(guards)  # watched shifted by offs[i] (read live: a shift ends at 0)
-        guards = [lambda yy, i=i: raw[i](yy) + offs[i] for i in range(len(raw))]
-    else:
-        offs = [0.0] * len(guards)
-    armed = [v > 0.0 for v in g_prev]
-    nsteps = 0
-    rejected = False
-    while t < t_end:
-        if nsteps >= max_steps:
-            raise SolverError(f"t = {t:.9g} s: more than max_steps = {max_steps} steps")
-        h = min(h, max_step)
-        remaining = t_end - t
-        tiny = 16.0 * math.ulp(max(abs(t), 1.0))
-        if remaining <= tiny:  # an event fell on t_end to rounding: the segment is done
-            break
-        last = h >= remaining * (1.0 - LAST_STEP_SLACK)
-        if last:  # land exactly on t_end rather than leave a sliver of a step
-            h = remaining
-        if h <= tiny:
-            raise SolverError(f"t = {t:.9g} s: step size {h:.3g} s underflows the time")
-        y_new, f_new, err, K = dp_step(fun, t, y, f, h)
-        nfev += 6
-        en = math.sqrt(
-            sum((ej / (aj + rtol * max(abs(yj), abs(yn)))) ** 2
-                for ej, aj, yj, yn in zip(err[:m], atol[:m], y[:m], y_new[:m])) / m
-        )
-        if not math.isfinite(en):
-            raise SolverError(
-                f"t = {t:.9g} s: non-finite state or derivative in a step of {h:.3g} s")
-        if en > 1.0:
-            h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
-            rejected = True
-            continue
-        # accepted step: look for a guard crossing inside it
-        g_new = [g(y_new) for g in guards]
-        first, t_hit = None, math.inf
-        for i, g in enumerate(guards):
-            if not armed[i]:
-                continue
-            def dense(s, g=g, y=y, K=K, h=h):
-                return g(dp_dense(y, K, h, s))
-            if g_new[i] <= 0.0:
-                s_hit = _root(dense, g_new[i], 1.0)
-            else:  # positive at both ends: a dip below zero inside the step?
-                s_neg = _dip(dense, g_prev[i], g_new[i])
-                if s_neg < 0.0:
-                    continue
-                s_hit = _root(dense, -1.0, s_neg)
-            if t + s_hit * h < t_hit:
-                first, t_hit = i, t + s_hit * h
-        if first is not None:
-            dt = t_hit - t
-            if dt > 0.0:  # reach the event by error-controlled steps (one, almost always)
-                sub = integrate_segment(fun, t, y, t_hit, rtol=rtol, atol=atol, h0=dt,
-                                        max_step=max_step, n_err=n_err)
-                y_hit = sub.ys[-1]
-                nfev += sub.nfev - 1
-            else:
-                y_hit = y
-            ts.append(t_hit)
-            ys.append(y_hit)
-            return SegmentResult(ts, ys, first, h, nfev, nsteps + 1)
-        for i in range(len(guards)):
-            if offs[i] != 0.0 and g_new[i] - offs[i] > 0.0:  # positive now: unshifted
-                g_new[i] -= offs[i]
-                offs[i] = 0.0
-            if g_new[i] > 0.0:
-                armed[i] = True
-        g_prev = g_new
-        t, y, f = (t_end if last else t + h), y_new, f_new
-        ts.append(t)
-        ys.append(y)
-        nsteps += 1
-        grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
-        h *= min(grow, 1.0) if rejected else grow  # no growth right after a rejection
-        rejected = False
-    return SegmentResult(ts, ys, None, h, nfev, nsteps)
+@jit()
+def first_step(y, f, atol, rtol, t_left):
+    """Hairer's starting step [s] (``scipy``'s ``select_initial_step``, first estimate),
+    at most ``t_left``."""
+    d0 = d1 = 0.0
+    for j in range(_NERR):
+        sc = atol[j] + rtol * abs(y[j])
+        d0 += (y[j] / sc) ** 2
+        d1 += (f[j] / sc) ** 2
+    d0 = math.sqrt(d0 / _NERR)
+    d1 = math.sqrt(d1 / _NERR)
+    h = 1e-6 if d0 < 1e-5 or d1 < 1e-5 else 0.01 * d0 / d1
+    return min(h, t_left)
 
 
-def _root(fn, g1: float, s1: float) -> float:
-    """Fraction s in [0, s1] of the step at which the dense-output guard ``fn(s)`` vanishes
-    (``g1``, not positive, its value at ``s1``)."""
+@jit()
+def _g_dense(kind, off, s, y, K, h, par, mode, paper, tmp):
+    """Guard ``kind`` plus ``off`` at fraction ``s`` of a step, on its dense output."""
+    dp_dense(y, K, h, s, tmp)
+    return guard_at(kind, tmp, par, mode, paper) + off
+
+
+@jit()
+def root_on_step(kind, off, g1, s1, y, K, h, par, mode, paper, tmp):
+    """Fraction of the step in ``[0, s1]`` where the guard plus ``off`` vanishes (``g1`` its
+    value at ``s1``, not positive), on the step's dense output: scipy's ``brentq`` (xtol
+    1e-15, rtol 4 eps), step for step [-]."""
     if g1 == 0.0:
         return s1
-    lo = fn(0.0)
-    if lo <= 0.0:  # rounding at an armed start: take the step start
+    lo = _g_dense(kind, off, 0.0, y, K, h, par, mode, paper, tmp)
+    if lo <= 0.0:
         return 0.0
-    hi = fn(s1)
-    if hi > 0.0:  # dense output disagrees with the step end in the last bits
+    hi = _g_dense(kind, off, s1, y, K, h, par, mode, paper, tmp)
+    if hi > 0.0:
         return s1
-    return brentq(fn, 0.0, s1, xtol=1e-15, rtol=4 * math.ulp(1.0))
+    xpre, xcur = 0.0, s1
+    fpre, fcur = lo, hi
+    xblk = fblk = spre = scur = 0.0
+    for _ in range(_ROOT_ITERS):
+        if fpre != 0.0 and fcur != 0.0 and (fpre < 0.0) != (fcur < 0.0):
+            xblk, fblk = xpre, fpre
+            spre = scur = xcur - xpre
+        if abs(fblk) < abs(fcur):
+            xpre, xcur, xblk = xcur, xblk, xcur
+            fpre, fcur, fblk = fcur, fblk, fcur
+        delta = (_ROOT_XTOL + _ROOT_RTOL * abs(xcur)) / 2.0
+        sbis = (xblk - xcur) / 2.0
+        if fcur == 0.0 or abs(sbis) < delta:
+            return xcur
+        if abs(spre) > delta and abs(fcur) < abs(fpre):
+            if xpre == xblk:
+                stry = -fcur * (xcur - xpre) / (fcur - fpre)
+            else:
+                dpre = (fpre - fcur) / (xpre - xcur)
+                dblk = (fblk - fcur) / (xblk - xcur)
+                stry = -fcur * (fblk * dblk - fpre * dpre) / (dblk * dpre * (fblk - fpre))
+            if 2.0 * abs(stry) < min(abs(spre), 3.0 * abs(sbis) - delta):
+                spre = scur
+                scur = stry
+            else:
+                spre = sbis
+                scur = sbis
+        else:
+            spre = sbis
+            scur = sbis
+        xpre, fpre = xcur, fcur
+        if abs(scur) > delta:
+            xcur += scur
+        else:
+            xcur += delta if sbis > 0.0 else -delta
+        fcur = _g_dense(kind, off, xcur, y, K, h, par, mode, paper, tmp)
+    return xcur
 
 
-GOLDEN = 0.5 * (math.sqrt(5.0) - 1.0)  # golden-section ratio of the grazing check [-]
-
-
-def _dip(fn, g0: float, g1: float) -> float:
+@jit()
+def dip_on_step(kind, off, g0, gm, g1, y, K, h, par, mode, paper, tmp):
     """The grazing check of one accepted step whose guard is positive at both ends.
 
-    The guard ``fn(s)`` is evaluated at the step's midpoint on the dense output; when the
-    parabola through the three values comes within its own curvature of zero, the
-    interpolant's minimum is searched by golden section (``SETTINGS.dip_iterations``).
-
-    Parameters
-    ----------
-    fn : callable
-        The guard on the step's dense output, a function of the step fraction ``s`` [-].
-    g0, g1 : float
-        Its values at the step's start and end, both positive [the guard's unit].
-
-    Returns
-    -------
-    float
-        The fraction of the step at which the guard is not positive (the minimum found, or
-        the midpoint), or -1 when it stays positive [-].
+    ``gm`` is the guard at the step's midpoint on the dense output; when the parabola
+    through the three values (``g0``, ``gm``, ``g1``) comes within its own curvature of zero,
+    the interpolant's minimum is searched by golden section. Returns the fraction of the step
+    at which the guard is not positive (the minimum found, or the midpoint), or -1 when it
+    stays positive.
     """
-    gm = fn(0.5)
     if gm <= 0.0:
         return 0.5
     if not parabola_dips(g0, gm, g1):
         return -1.0
     a, b = 0.0, 1.0
-    c, d = b - GOLDEN * (b - a), a + GOLDEN * (b - a)
-    gc, gd = fn(c), fn(d)
-    for _ in range(SETTINGS.dip_iterations):
+    c = b - GOLDEN * (b - a)
+    d = a + GOLDEN * (b - a)
+    gc = _g_dense(kind, off, c, y, K, h, par, mode, paper, tmp)
+    gd = _g_dense(kind, off, d, y, K, h, par, mode, paper, tmp)
+    for _ in range(_DIP_ITERS):
         if gc <= 0.0:
             return c
         if gd <= 0.0:
@@ -417,9 +240,92 @@ def _dip(fn, g0: float, g1: float) -> float:
         if gc < gd:
             b, d, gd = d, c, gc
             c = b - GOLDEN * (b - a)
-            gc = fn(c)
+            gc = _g_dense(kind, off, c, y, K, h, par, mode, paper, tmp)
         else:
             a, c, gc = c, d, gd
             d = a + GOLDEN * (b - a)
-            gd = fn(d)
+            gd = _g_dense(kind, off, d, y, K, h, par, mode, paper, tmp)
     return c if gc <= 0.0 else (d if gd <= 0.0 else -1.0)
+
+
+
+@jit()
+def _band(kind, par, rtol):
+    """How far below zero a guard at a segment's start is still on its boundary [its unit]:
+    ``guard_band rtol`` times its scale (the event that started the segment is located on
+    the dense output and reached by a true step, which differ by about the local error)."""
+    weight = (par.M + (par.m if par.payload else 0.0)) * par.g
+    return _GUARD_BAND * rtol * guard_scale(kind, par.L0, par.V0, weight)
+
+
+@jit()
+def guard_offsets(ng, kinds, g_start, par, rtol, prev_event, offs, bands):
+    """``offs[i]``, the shift of guard ``i`` at a segment's start (``prev_event``: the event
+    that started it, -1 for none): a guard of its family that is not positive starts at
+    plus its band; any other guard in ``[-band, 0]`` is shifted by its band; else 0. A
+    guard so shifted is watched from the segment's start. ``bands[i]`` gets its band."""
+    for i in range(ng):
+        band = _band(kinds[i], par, rtol)
+        bands[i] = band
+        offs[i] = 0.0
+        if prev_event >= 0 and guard_family(kinds[i]) == guard_family(prev_event):
+            if g_start[i] <= 0.0:
+                offs[i] = band - g_start[i]
+        elif -band <= g_start[i] <= 0.0:
+            offs[i] = band
+
+
+@jit()
+def violated_at_start(ng, g_prev, bands):
+    """Index of the guard most violated at a segment's start (below minus its band,
+    ``bands[i]`` of :func:`guard_offsets`; the largest violation relative to the band), or
+    -1: the new mode does not hold at all, so that event fires at once."""
+    worst, found = -1.0, -1
+    for i in range(ng):
+        rel = g_prev[i] / bands[i]
+        if rel < worst:
+            worst, found = rel, i
+    return found
+
+
+@jit()
+def step_to(t, y, f, t_hit, rtol, atol, max_step, par, mode, paper, K, vec):
+    """Error-controlled steps from ``(t, y)`` (derivative ``f``) to ``t_hit`` without
+    guards: the state at a located event is reached by true steps. Returns ``(status,
+    nfev)`` and leaves the state at ``t_hit`` in ``y`` and its derivative in ``f``; ``K``
+    (7 x N_STATE) and ``vec`` (3 x N_STATE) are scratch."""
+    ynew, err, tmp = vec[0], vec[1], vec[2]
+    h = t_hit - t
+    nfev = 1
+    rejected = False
+    steps = 0
+    while t < t_hit:
+        if steps >= _MAX_STEPS:
+            return _STEPS, nfev
+        h = min(h, max_step)
+        remaining = t_hit - t
+        tiny = 16.0 * np.spacing(max(abs(t), 1.0))
+        if remaining <= tiny:
+            break
+        last = h >= remaining * (1.0 - LAST_STEP_SLACK)
+        if last:
+            h = remaining
+        if h <= tiny:
+            return _UNDERFLOW, nfev
+        dp_step(y, f, h, par, mode, paper, K, ynew, err, tmp)
+        nfev += 6
+        en = error_norm(err, atol, rtol, y, ynew)
+        if not math.isfinite(en):
+            return _NONFINITE, nfev
+        if en > 1.0:
+            h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+            rejected = True
+            continue
+        t = t_hit if last else t + h
+        y[:] = ynew
+        f[:] = K[6]
+        steps += 1
+        grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
+        h *= min(grow, 1.0) if rejected else grow
+        rejected = False
+    return _OK, nfev

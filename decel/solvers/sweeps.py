@@ -16,7 +16,7 @@ import threading
 from collections.abc import Mapping, Sequence
 from concurrent.futures import Executor
 from dataclasses import dataclass, fields
-from types import MappingProxyType, SimpleNamespace
+from types import MappingProxyType
 
 import numba
 import numpy as np
@@ -27,12 +27,11 @@ from decel.model.equations import N_STATE, VARIANTS
 from decel.model.params import UNITS, DropParams
 from decel.solvers import kernel
 from decel.solvers.drop import check_start, initial_state
+from decel.model.layout import Out, Series, State, param_record, param_records
 from decel.solvers.settings import (
-    PARAM_FIELDS,
     RTOL_DEFAULT,
     RTOL_RANGE,
     Status,
-    param_array,
     tolerance_scales,
 )
 
@@ -40,7 +39,7 @@ __all__ = ["sweep", "sweep_points", "SweepResult", "GridPoints"]
 
 _CHUNK = 2048  # most drops in one task of an executor [-]
 _SAMPLE_CAPACITY = 1024  # first size of a drop's sample buffers in the kernel (grown) [-]
-_SERIES = ("Z", "z", "Zddot", "payload_acceleration")
+_SERIES = tuple(row.name for row in Series)  # the series' names, in the kernel's order
 
 
 @dataclass(frozen=True)
@@ -197,12 +196,14 @@ class GridPoints(Sequence):
         return self.base.replace(**{n: float(a[k]) for (n, a), k in zip(self.axes.items(),
                                                                           idx)})
 
-    def param_rows(self) -> np.ndarray:
-        """The parameters of every point, one row per point in :data:`PARAM_FIELDS` order."""
-        rows = np.tile(param_array(self.base), (len(self), 1))
+    def param_rows(self) -> np.recarray:
+        """The parameter records of every point (:func:`decel.model.layout.param_record`),
+        the swept fields set and the derived ones (the rattle space) computed again."""
+        rows = np.repeat(np.array([param_record(self.base)]), len(self)).view(np.recarray)
         mesh = np.meshgrid(*self.axes.values(), indexing="ij")
         for name, values in zip(self.axes, mesh):
-            rows[:, PARAM_FIELDS.index(name)] = values.ravel()
+            rows[name] = values.ravel()
+        rows.clearance = rows.L0 - rows.h_wall - 0.5 * rows.payload_height
         return rows
 
 
@@ -210,21 +211,20 @@ def _lane_inputs(points, atol_rel):
     """Per-lane parameter rows, initial states and absolute tolerances."""
     if isinstance(points, GridPoints):
         pars = points.param_rows()
-        col = {name: pars[:, i] for i, name in enumerate(PARAM_FIELDS)}
+        col = pars
         y0s = np.zeros((len(points), N_STATE))
-        y0s[:, 0], y0s[:, 1] = col["L0"] + col["gap"], -col["V0"]
+        y0s[:, State.Z], y0s[:, State.Zd] = col["L0"] + col["gap"], -col["V0"]
         base = points.base
         if base.payload and base.payload_start == "equilibrium":
             springs = np.column_stack([col[n] for n in ("k", "m", "l0", "l1", "g")])
             unique, inverse = np.unique(springs, axis=0, return_inverse=True)
-            y0s[:, 2] = np.array([initial_state(base.replace(
+            y0s[:, State.z] = np.array([initial_state(base.replace(
                 **dict(zip(("k", "m", "l0", "l1", "g"), row.tolist()))))[2]
                 for row in unique])[inverse.ravel()]
     else:
-        pars = np.array([[float(getattr(p, f)) for f in PARAM_FIELDS] for p in points])
+        pars = param_records(points)
         y0s = np.array([initial_state(p) for p in points])
-    atols = atol_rel * tolerance_scales(*(pars[:, PARAM_FIELDS.index(f)]
-                                          for f in ("M", "m", "L0", "l1", "V0")))
+    atols = atol_rel * tolerance_scales(*(pars[f] for f in ("M", "m", "L0", "l1", "V0")))
     return pars, y0s, atols
 
 
@@ -405,13 +405,11 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
     n = len(points)
     pars, y0s, atols = _lane_inputs(points, atol_rel)
     if variant == "consistent":  # no drop may start with its payload inside the wall
-        col = {name: pars[:, i] for i, name in enumerate(PARAM_FIELDS)}
-        clearance = col["L0"] - col["h_wall"] - 0.5 * col["payload_height"]
-        outside = np.flatnonzero((col["payload"] != 0.0) & (np.abs(y0s[:, 2]) >= clearance))
+        outside = np.flatnonzero(pars.payload & (np.abs(y0s[:, State.z]) >= pars.clearance))
         if outside.size:
             first = int(outside[0])
             try:
-                check_start(points[first], variant, float(y0s[first, 2]))
+                check_start(points[first], variant, float(y0s[first, State.z]))
             except ValueError as err:
                 raise ValueError(f"point {first} (and {outside.size - 1} more) of {n}: "
                                  f"{err}") from None
@@ -428,21 +426,18 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         out = np.concatenate([p[0] for p in parts])
         yend = np.concatenate([p[1] for p in parts])
         ser = np.concatenate([p[2] for p in parts])
-    codes = out[:, 0].astype(int)
+    codes = out[:, Out.status].astype(int)
     status = np.array(["success" if c == Status.success else
-                       f"t = {tf:.9g} s: {Status(c).message}" for c, tf in zip(codes, out[:, 1])],
-                      dtype=object).reshape(shape)
+                       f"t = {tf:.9g} s: {Status(c).message}"
+                       for c, tf in zip(codes, out[:, Out.t_fail])], dtype=object).reshape(shape)
 
     def lane(col):
         x = out[:, col].copy()
         x[codes != Status.success] = np.nan
         return x.reshape(shape)
 
-    energy = {"initial": lane(7), "closure": lane(8)}
-    lanes = SimpleNamespace(**{name: pars[:, i] for i, name in enumerate(PARAM_FIELDS)})
-    lanes.payload = pars[:, PARAM_FIELDS.index("payload")] != 0.0
-    lanes.clearance = lanes.L0 - lanes.h_wall - 0.5 * lanes.payload_height
-    final = budget(yend.T, lanes, variant, e0=out[:, 7])
+    energy = {"initial": lane(Out.e0), "closure": lane(Out.closure)}
+    final = budget(yend.T, np.asarray(pars), variant, e0=out[:, Out.e0])
     energy["final"] = final["total"].reshape(shape)
     for key in DISSIPATION_KEYS:
         energy[key] = final[key].reshape(shape)
@@ -453,13 +448,16 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         series = {k: ser[:, i].reshape(shape + (te.size,)) for i, k in enumerate(_SERIES)}
         for arr in series.values():
             arr.setflags(write=False)
-    sync = lane(10)
+    sync = lane(Out.sync)
     result = dict(
-        peak_container_acceleration=lane(5), peak_payload_acceleration=lane(6),
-        synchronism=sync, synchronism_time=lane(9), synchronism_complete=~np.isnan(sync),
-        status=status, status_code=codes.reshape(shape), nsteps=out[:, 3].astype(int).reshape(
-            shape), lowest_z=lane(11), lowest_ground_force=lane(12), wall_strikes=lane(13),
-        fastest_strike=lane(14), largest_wall_force=lane(15),
+        peak_container_acceleration=lane(Out.peak_container),
+        peak_payload_acceleration=lane(Out.peak_payload),
+        synchronism=sync, synchronism_time=lane(Out.sync_time),
+        synchronism_complete=~np.isnan(sync), status=status, status_code=codes.reshape(shape),
+        nsteps=out[:, Out.nsteps].astype(int).reshape(shape), lowest_z=lane(Out.lowest_z),
+        lowest_ground_force=lane(Out.lowest_ground_force),
+        wall_strikes=lane(Out.wall_strikes), fastest_strike=lane(Out.fastest_strike),
+        largest_wall_force=lane(Out.largest_wall_force),
     )
     for arr in list(result.values()) + list(energy.values()):
         arr.setflags(write=False)
