@@ -103,12 +103,9 @@ def main(argv: list[str] | None = None) -> None:
     print(f"preset {args.preset}: t_end = {_T_END} s, rtol = {_RTOL:g}")
     rows = []
     for variant in ("consistent", "paper"):
-        t_py, _ = _best_time(lambda v=variant: simulate(p, t_end=_T_END, variant=v, rtol=_RTOL,
-                                                        engine="reference"), 3)
         t_sim, r = _best_time(
             lambda v=variant: simulate(p, t_end=_T_END, variant=v, rtol=_RTOL), args.repeats)
-        print(f"simulate {variant}: compiled {t_sim * 1e3:.2f} ms, reference path "
-              f"{t_py * 1e3:.2f} ms")
+        print(f"simulate {variant}: {t_sim * 1e3:.2f} ms")
         ref = simulate(p, t_end=_T_END, variant=variant, rtol=_RTOL_REF)
         closure = float(np.max(np.abs(r.energy["residual"])) / r.energy["total"][0])
         dZ = abs(r.peak_container_acceleration / ref.peak_container_acceleration - 1.0)
@@ -145,20 +142,18 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def _grid_bench(n_k: int) -> None:
-    """200 k values on three presets against a loop of the reference path; a design grid."""
+    """200 k values on three presets against a loop of single drops; a design grid."""
     ks = np.linspace(300.0, 5000.0, n_k)
     for name in ("concrete-2m", "energy-balance", "contour-eps6000-H1-damped"):
         base = PRESETS[name]
         t_sweep, s = _best_time(lambda b=base: sweep(b, over={"k": ks}, t_end=_T_END), 3)
         t0 = time.perf_counter()
-        loop = [simulate(base.replace(k=float(k)), t_end=_T_END, engine="reference")
-                for k in ks]
+        loop = [simulate(base.replace(k=float(k)), t_end=_T_END) for k in ks]
         t_loop = time.perf_counter() - t0
         worst = max(abs(s.peak_payload_acceleration[i] / r.peak_payload_acceleration - 1.0)
                     for i, r in enumerate(loop))
-        print(f"sweep over {n_k} k, {name}, {_T_END} s: {t_sweep:.3f} s against a loop of the "
-              f"reference path {t_loop:.2f} s: {t_loop / t_sweep:.0f}x, peaks agree to "
-              f"{worst:.1e}")
+        print(f"sweep over {n_k} k, {name}, {_T_END} s: {t_sweep:.3f} s against a loop of "
+              f"simulate {t_loop:.2f} s: {t_loop / t_sweep:.1f}x, peaks agree to {worst:.1e}")
     base = PRESETS["energy-balance"]
     grid = {"k": np.linspace(300.0, 5000.0, 100), "V0": np.linspace(2.0, 14.0, 50),
             "alpha": np.linspace(0.0, 20.0, 20)}

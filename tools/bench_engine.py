@@ -43,7 +43,8 @@ p = P["energy-balance"]
 decel.simulate(p, t_end=0.3)
 times = []
 for _ in range(200):
-    t0 = time.perf_counter(); r = decel.simulate(p, t_end=0.3); times.append(time.perf_counter() - t0)
+    t0 = time.perf_counter(); r = decel.simulate(p, t_end=0.3)
+    times.append(time.perf_counter() - t0)
 out["one drop"] = float(np.median(times))
 out["one drop steps"] = r.nsteps
 ks = np.linspace(300.0, 5000.0, 200)

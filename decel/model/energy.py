@@ -81,7 +81,20 @@ def _table_energy(par, e):
 @jit()
 def shell_energy_at(par, e):
     """Elastic energy of the ground contact [J] at deflection ``e`` [m] (>= 0): the
-    potential of :func:`decel.model.equations.elastic_at`."""
+    potential of :func:`decel.model.equations.elastic_at`.
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    e : float
+        Deflection ``L0 - Z`` [m], >= 0.
+
+    Returns
+    -------
+    float
+        The elastic energy ``U(e)`` [J].
+    """
     if par.ground_law == GROUND_TABLE:
         return _table_energy(par, e)
     a, K, b, c, e_c = par.a, par.K, par.b, par.c, par.e_c
@@ -96,7 +109,23 @@ def shell_energy_at(par, e):
 @jit()
 def energy_parts(y, par, paper):
     """``(kinetic, gravity, springs, shell, wall)`` [J] at state ``y``
-    (:data:`ENERGY_PARTS`): the mechanical energy of the variant, term by term."""
+    (:data:`ENERGY_PARTS`): the mechanical energy of the variant, term by term.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+
+    Returns
+    -------
+    tuple of float
+        Kinetic, gravitational, spring, shell and wall energy [J].
+    """
     Z, Zd, z, zd = y[_Z], y[_ZD], y[_z], y[_zD]
     M, g = par.M, par.g
     m = par.m if par.payload else 0.0  # an empty container carries no payload energy
@@ -128,7 +157,21 @@ def _total(y, par, paper):
 
 @jit()
 def release_losses_into(par, Z, released, segment, out):
-    """``D_release`` [J] at every sample into ``out`` (:func:`release_losses`)."""
+    """``D_release`` [J] at every sample into ``out`` (:func:`release_losses`).
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    Z : numpy.ndarray
+        Container height at the samples [m], in time order.
+    released : numpy.ndarray
+        Booleans: the sample lies in an off-the-ground segment [-].
+    segment : numpy.ndarray
+        Segment index of each sample, int64 [-].
+    out : numpy.ndarray
+        Output, ``D_release`` at each sample [J] (may be a column of the samples).
+    """
     base, start, current = 0.0, 0.0, -1
     for i in range(Z.shape[0]):
         if released[i]:
@@ -148,7 +191,22 @@ def release_losses_into(par, Z, released, segment, out):
 def fill_release(par, ys, seg_of, seg_mode, n):
     """Write ``D_release`` [J] into the first ``n`` samples ``ys`` (one state per row) from
     the modes of their segments (``seg_mode``, records of
-    :data:`~decel.model.layout.MODE_DTYPE`)."""
+    :data:`~decel.model.layout.MODE_DTYPE`).
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    ys : numpy.ndarray
+        Samples, one state per row, shape ``(>= n, N_STATE)``; the ``D_release`` column is
+        written [J].
+    seg_of : numpy.ndarray
+        Segment index of every sample, int64 [-].
+    seg_mode : numpy.ndarray
+        Mode of every segment, records of :data:`~decel.model.layout.MODE_DTYPE` [-].
+    n : int
+        Number of samples filled [-].
+    """
     released = np.zeros(n, dtype=np.bool_)
     for i in range(n):
         md = seg_mode[seg_of[i]]
@@ -159,7 +217,26 @@ def fill_release(par, ys, seg_of, seg_mode, n):
 @jit()
 def budget_closure(par, paper, ys, n):
     """``(e0, closure)`` [J]: the total energy of the first sample and the largest
-    ``|total + dissipated - coupling_work - e0|`` over the first ``n`` samples."""
+    ``|total + dissipated - coupling_work - e0|`` over the first ``n`` samples.
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    ys : numpy.ndarray
+        Samples, one state per row, shape ``(>= n, N_STATE)`` [state units].
+    n : int
+        Number of samples read [-], >= 1.
+
+    Returns
+    -------
+    e0 : float
+        Total energy of the first sample [J].
+    closure : float
+        Largest ``|residual|`` of the budget [J].
+    """
     e0 = _total(ys[0], par, paper)
     worst = 0.0
     for i in range(n):

@@ -129,7 +129,20 @@ class Forces(NamedTuple):
 @jit()
 def table_force(par, e):
     """Elastic force [N] of the ground's tabulated curve at deflection ``e`` [m] >= 0:
-    linear between the points of ``par.table_e``, ``par.table_F`` and beyond the last."""
+    linear between the points of ``par.table_e``, ``par.table_F`` and beyond the last.
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    e : float
+        Deflection [m], >= 0.
+
+    Returns
+    -------
+    float
+        Elastic force of the ground [N].
+    """
     n = par.table_n
     i = 0
     while i < n - 2 and e > par.table_e[i + 1]:
@@ -142,7 +155,22 @@ def table_force(par, e):
 def elastic_at(par, e, phase):
     """Elastic contact force [N] of the ground law at deflection ``e`` [m] (>= 0) in shell
     ``phase`` (1 or 2; the table law has no phases): compiled core of
-    :func:`contact_elastic`."""
+    :func:`contact_elastic`.
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    e : float
+        Deflection ``L0 - Z`` [m], >= 0.
+    phase : int
+        Shell phase, 1 or 2 [-].
+
+    Returns
+    -------
+    float
+        Upward elastic force of the ground on the container [N].
+    """
     if par.ground_law == GROUND_TABLE:
         return table_force(par, e)
     r = math.sqrt(e)
@@ -154,7 +182,23 @@ def elastic_at(par, e, phase):
 @jit()
 def penetration_at(y, par, contact):
     """``(d_bottom, d_bottom', d_top, d_top')`` [m, m/s]: compiled core of
-    :func:`wall_penetration`."""
+    :func:`wall_penetration`.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    contact : bool
+        The container is in its geometric contact range [-].
+
+    Returns
+    -------
+    tuple of float
+        ``(d_bottom, d_bottom', d_top, d_top')`` [m, m/s], positive for penetration.
+    """
     c = par.clearance
     if contact:
         e, e_dot = par.L0 - y[_Z], -y[_ZD]
@@ -166,7 +210,24 @@ def penetration_at(y, par, contact):
 @jit()
 def wall_at(y, par, mode):
     """``(force, damping, through_ground)`` of the wall law in ``mode``: compiled core of
-    :func:`wall_force` (the law ``par.wall_law``; ``mode.strike`` is the impact speed)."""
+    :func:`wall_force` (the law ``par.wall_law``; ``mode.strike`` is the impact speed).
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+
+    Returns
+    -------
+    tuple
+        The force on the payload [N] (upward positive), its damping part [N], and whether
+        it acts between payload and ground [-].
+    """
     if mode.wall == 0 or not par.payload:
         return 0.0, 0.0, False
     db, db_dot, dt, dt_dot = penetration_at(y, par, mode.contact)
@@ -180,7 +241,25 @@ def wall_at(y, par, mode):
 @jit()
 def forces_at(y, par, mode, paper):
     """Accelerations and friction forces at state ``y`` in ``mode``: compiled core of
-    :func:`forces` (``par`` a parameter record, ``paper`` True for the paper variant)."""
+    :func:`forces` (``par`` a parameter record, ``paper`` True for the paper variant).
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+
+    Returns
+    -------
+    Forces
+        Accelerations [m/s^2] and forces [N].
+    """
     Z, Zd, z, zd = y[_Z], y[_ZD], y[_z], y[_zD]
     M, g = par.M, par.g
     sZ, sz = mode.sZ, mode.sz
@@ -249,7 +328,22 @@ def forces_at(y, par, mode, paper):
 @jit()
 def rhs_into(y, par, mode, paper, out):
     """``dy/dt`` into ``out`` (:data:`N_STATE` entries, :class:`State` order): compiled core
-    of :func:`rhs`."""
+    of :func:`rhs`.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    out : numpy.ndarray
+        Output, ``dy/dt`` [state units / s].
+    """
     Zd, zd = y[_ZD], y[_zD]
     fr = forces_at(y, par, mode, paper)
     grips = mode.contact and (mode.grip or paper)

@@ -78,7 +78,7 @@ EVENT_TABLE: tuple[EventRow, ...] = (
 #: coincides with (both guards vanish at e = 0 when the ground's damping vanishes) [-]
 LIFT_DEFLECTION = 1e-12
 #: a ``regrip`` whose container moves slower than this fraction of ``V0`` happens at rest:
-#: it is a turn as well (stick or slide by the holding force, ``Switcher.container_turn``),
+#: it is a turn as well (stick or slide by the holding force, :func:`container_turn`),
 #: since the direction of the friction at the regrip is not given by a velocity of ~1e-16
 #: m/s [-]
 REGRIP_AT_REST = 1e-6
@@ -207,7 +207,27 @@ def _with(mode, phase, sZ, sz, grip, wall, strike):
 @jit()
 def guard_at(kind, y, par, mode, paper):
     """Value of guard ``kind`` (an :class:`EventKind` code) at state ``y`` in ``mode``:
-    positive while the segment is valid [m, m/s or N, by :data:`EVENT_TABLE`]."""
+    positive while the segment is valid [m, m/s or N, by :data:`EVENT_TABLE`].
+
+    Parameters
+    ----------
+    kind : int
+        The guard's :class:`~decel.model.events.EventKind` code [-].
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+
+    Returns
+    -------
+    float
+        The guard's value [m, m/s or N].
+    """
     if kind == _TOUCH:
         return y[_Z] - par.L0
     if kind == _LIFT:
@@ -247,7 +267,27 @@ def guard_at(kind, y, par, mode, paper):
 def guard_slope_at(kind, y, f, par, mode):
     """Time derivative of guard ``kind`` at state ``y`` with derivative ``f``, for the guards
     of lengths and speeds (exact: they are linear in the state); NaN for the force guards,
-    whose derivative is not at hand [guard unit / s]."""
+    whose derivative is not at hand [guard unit / s].
+
+    Parameters
+    ----------
+    kind : int
+        The guard's :class:`~decel.model.events.EventKind` code [-].
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    f : numpy.ndarray
+        ``dy/dt`` at ``y`` [state units / s].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+
+    Returns
+    -------
+    float
+        The guard's rate [its unit / s], or NaN.
+    """
     if kind == _TOUCH or kind == _BOTTOM or kind == _CRUSH:
         return y[_ZD]
     if kind == _LIFT:
@@ -271,7 +311,24 @@ def guard_slope_at(kind, y, f, par, mode):
 def guards_of(par, mode, paper, kinds):
     """The guards of ``mode`` (:class:`EventKind` codes written into ``kinds``, at least
     :data:`MAX_GUARDS` long), in the order of :data:`EVENT_TABLE` but for the contact
-    guards first; returns their number [-]."""
+    guards first; returns their number [-].
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    kinds : numpy.ndarray
+        Output, int64: the guards' codes [-].
+
+    Returns
+    -------
+    int
+        The number of guards written [-].
+    """
     n = 0
     if mode.contact:
         kinds[n] = _LIFT
@@ -310,7 +367,25 @@ def container_turn(y, par, mode, paper):
 
     In contact with ``Delta > 0``: 0 (stick) if the force that holds it is at most
     ``Delta``, else the direction the net force drives it. Otherwise the sign of its
-    acceleration (``-mode.sZ`` if that is exactly zero) [-]."""
+    acceleration (``-mode.sZ`` if that is exactly zero) [-].
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+
+    Returns
+    -------
+    int
+        +1, -1 or 0 (stuck) [-].
+    """
     if mode.contact and mode.grip and par.Delta > 0.0:
         held = forces_at(y, par, _with(mode, mode.phase, 0, mode.sz, mode.grip, mode.wall,
                                        mode.strike), paper).phi_Z
@@ -325,7 +400,25 @@ def payload_turn(y, par, mode, paper):
     """New ``sz`` when the payload's relative velocity reaches zero (``y[zd] == 0``):
     with ``delta > 0`` 0 (stick) if the holding force is at most ``delta``, else the
     direction the net force drives it; otherwise the sign of its relative acceleration
-    (``-mode.sz`` if that is exactly zero); always 1 without a payload [-]."""
+    (``-mode.sz`` if that is exactly zero); always 1 without a payload [-].
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+
+    Returns
+    -------
+    int
+        +1, -1 or 0 (stuck) [-].
+    """
     if not par.payload:
         return 1
     if par.delta > 0.0:
@@ -350,6 +443,20 @@ def switch_at(kind, y, par, mode, paper):
     -------
     tuple
         ``(mode, kind)``: the new :class:`Mode` and the :class:`EventKind` code reported.
+
+    Parameters
+    ----------
+    kind : int
+        The :class:`EventKind` code of the event that fired [-].
+    y : numpy.ndarray
+        The state, :data:`~decel.model.layout.N_STATE` entries in
+        :class:`~decel.model.layout.State` order [state units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
     """
     if kind == _TOUCH:
         return Mode(True, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), kind

@@ -277,7 +277,7 @@ class DropParams:
         if pts[0][0] != 0.0:
             raise ValueError(f"ground_table e [m] = {pts[0][0]!r}: the first point must be "
                              "at e = 0")
-        for (e0, _), (e1, F1) in zip(pts, pts[1:]):
+        for (e0, _), (e1, _) in zip(pts, pts[1:]):
             if not math.isfinite(e1) or e1 <= e0:
                 raise ValueError(f"ground_table e [m] = {e1!r}: must be finite and "
                                  f"increase strictly (after {e0!r})")

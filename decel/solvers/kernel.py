@@ -240,7 +240,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
         if n_g >= cap_g:
             return _FULL, t
         ng = guards_of(par, mode, paper, kinds)
-        # ------------------------------------------------ integrate_segment
+        # ------------------------------------------------ one segment
         t0 = t
         rhs_into(y, par, mode, paper, f)
         seg_nfev = 1

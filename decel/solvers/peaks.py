@@ -31,7 +31,18 @@ _ZD, _zD = int(State.Zd), int(State.zd)
 @jit()
 def mode_of(md):
     """The :class:`~decel.model.layout.Mode` of a segment's record
-    (:data:`~decel.model.layout.MODE_DTYPE`)."""
+    (:data:`~decel.model.layout.MODE_DTYPE`).
+
+    Parameters
+    ----------
+    md : numpy.record
+        One segment's record [-].
+
+    Returns
+    -------
+    Mode
+        The segment's mode.
+    """
     return Mode(md["contact"], md["phase"], md["sZ"], md["sz"], md["grip"], md["wall"],
                 md["strike"])
 

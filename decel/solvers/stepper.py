@@ -96,7 +96,25 @@ class SolverError(RuntimeError):
 def dp_step(y, f0, h, par, mode, paper, K, ynew, err, tmp):
     """One Dormand-Prince step of size ``h`` [s] from ``y`` (derivative ``f0``): fills the
     stages ``K`` (7 x N_STATE; ``K[0] = f0``, ``K[6]`` the derivative at ``ynew``), the new
-    state ``ynew`` and the error estimate ``err``; ``tmp`` is scratch."""
+    state ``ynew`` and the error estimate ``err``; ``tmp`` is scratch.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state at the start [state units].
+    f0 : numpy.ndarray
+        ``dy/dt`` there [state units / s].
+    h : float
+        Step size [s].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    K, ynew, err, tmp : numpy.ndarray
+        Outputs and scratch, as above [state units, state units / s].
+    """
     K[0, :] = f0
     for s in range(1, 6):
         for j in range(_N):
@@ -116,7 +134,21 @@ def dp_step(y, f0, h, par, mode, paper, K, ynew, err, tmp):
 
 @jit()
 def dp_dense(y, K, h, s, out):
-    """Dense-output state at fraction ``s`` in [0, 1] of a step (4th order) into ``out``."""
+    """Dense-output state at fraction ``s`` in [0, 1] of a step (4th order) into ``out``.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        The state at the start of the step [state units].
+    K : numpy.ndarray
+        The step's seven stages, shape ``(7, N_STATE)`` (:func:`dp_step`) [state units / s].
+    h : float
+        The step size [s].
+    s : float
+        Fraction of the step [-].
+    out : numpy.ndarray
+        Output, the state there [state units].
+    """
     w0 = s * (_P[0, 0] + s * (_P[0, 1] + s * (_P[0, 2] + s * _P[0, 3])))
     w2 = s * (_P[2, 0] + s * (_P[2, 1] + s * (_P[2, 2] + s * _P[2, 3])))
     w3 = s * (_P[3, 0] + s * (_P[3, 1] + s * (_P[3, 2] + s * _P[3, 3])))
@@ -131,7 +163,24 @@ def dp_dense(y, K, h, s, out):
 @jit()
 def error_norm(err, atol, rtol, y, ynew):
     """RMS of the error over the first ``SETTINGS.error_components`` entries, each scaled
-    by ``atol + rtol max(|y|, |ynew|)`` (scipy's norm) [-]; <= 1 accepts the step."""
+    by ``atol + rtol max(|y|, |ynew|)`` (scipy's norm) [-]; <= 1 accepts the step.
+
+    Parameters
+    ----------
+    err : numpy.ndarray
+        The step's error estimate [state units].
+    atol : numpy.ndarray
+        Absolute tolerances [state units].
+    rtol : float
+        Relative tolerance [-].
+    y, ynew : numpy.ndarray
+        The states at the step's ends [state units].
+
+    Returns
+    -------
+    float
+        The scaled RMS error [-].
+    """
     acc = 0.0
     for j in range(_NERR):
         sc = atol[j] + rtol * max(abs(y[j]), abs(ynew[j]))
@@ -142,7 +191,24 @@ def error_norm(err, atol, rtol, y, ynew):
 @jit()
 def first_step(y, f, atol, rtol, t_left):
     """Hairer's starting step [s] (``scipy``'s ``select_initial_step``, first estimate),
-    at most ``t_left``."""
+    at most ``t_left``.
+
+    Parameters
+    ----------
+    y, f : numpy.ndarray
+        The state and its derivative [state units, state units / s].
+    atol : numpy.ndarray
+        Absolute tolerances [state units].
+    rtol : float
+        Relative tolerance [-].
+    t_left : float
+        Time left to integrate [s].
+
+    Returns
+    -------
+    float
+        The first step [s].
+    """
     d0 = d1 = 0.0
     for j in range(_NERR):
         sc = atol[j] + rtol * abs(y[j])
@@ -165,7 +231,38 @@ def _g_dense(kind, off, s, y, K, h, par, mode, paper, tmp):
 def root_on_step(kind, off, g1, s1, y, K, h, par, mode, paper, tmp):
     """Fraction of the step in ``[0, s1]`` where the guard plus ``off`` vanishes (``g1`` its
     value at ``s1``, not positive), on the step's dense output: scipy's ``brentq`` (xtol
-    1e-15, rtol 4 eps), step for step [-]."""
+    1e-15, rtol 4 eps), step for step [-].
+
+    Parameters
+    ----------
+    kind : int
+        The guard's :class:`~decel.model.events.EventKind` code [-].
+    off : float
+        The guard's shift [its unit].
+    g1 : float
+        The shifted guard at ``s1`` [its unit], <= 0.
+    s1 : float
+        Right end of the bracket, a fraction of the step [-].
+    y : numpy.ndarray
+        The state at the start of the step [state units].
+    K : numpy.ndarray
+        The step's seven stages, shape ``(7, N_STATE)`` (:func:`dp_step`) [state units / s].
+    h : float
+        The step size [s].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    tmp : numpy.ndarray
+        Scratch [state units].
+
+    Returns
+    -------
+    float
+        The fraction of the step at the root [-].
+    """
     if g1 == 0.0:
         return s1
     lo = _g_dense(kind, off, 0.0, y, K, h, par, mode, paper, tmp)
@@ -222,6 +319,34 @@ def dip_on_step(kind, off, g0, gm, g1, y, K, h, par, mode, paper, tmp):
     the interpolant's minimum is searched by golden section. Returns the fraction of the step
     at which the guard is not positive (the minimum found, or the midpoint), or -1 when it
     stays positive.
+
+    Parameters
+    ----------
+    kind : int
+        The guard's :class:`~decel.model.events.EventKind` code [-].
+    off : float
+        The guard's shift [its unit].
+    g0, gm, g1 : float
+        The shifted guard at the start, midpoint and end [its unit].
+    y : numpy.ndarray
+        The state at the start of the step [state units].
+    K : numpy.ndarray
+        The step's seven stages, shape ``(7, N_STATE)`` (:func:`dp_step`) [state units / s].
+    h : float
+        The step size [s].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    tmp : numpy.ndarray
+        Scratch [state units].
+
+    Returns
+    -------
+    float
+        A fraction of the step where the guard is not positive, or -1 [-].
     """
     if gm <= 0.0:
         return 0.5
@@ -263,7 +388,25 @@ def guard_offsets(ng, kinds, g_start, par, rtol, prev_event, offs, bands):
     """``offs[i]``, the shift of guard ``i`` at a segment's start (``prev_event``: the event
     that started it, -1 for none): a guard of its family that is not positive starts at
     plus its band; any other guard in ``[-band, 0]`` is shifted by its band; else 0. A
-    guard so shifted is watched from the segment's start. ``bands[i]`` gets its band."""
+    guard so shifted is watched from the segment's start. ``bands[i]`` gets its band.
+
+    Parameters
+    ----------
+    ng : int
+        Number of guards [-].
+    kinds : numpy.ndarray
+        Their :class:`~decel.model.events.EventKind` codes [-].
+    g_start : numpy.ndarray
+        Their values at the segment's start [their units].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    rtol : float
+        Relative tolerance [-].
+    prev_event : int
+        The code of the event that started the segment, -1 for none [-].
+    offs, bands : numpy.ndarray
+        Outputs: each guard's shift and band [its unit].
+    """
     for i in range(ng):
         band = _band(kinds[i], par, rtol)
         bands[i] = band
@@ -279,7 +422,22 @@ def guard_offsets(ng, kinds, g_start, par, rtol, prev_event, offs, bands):
 def violated_at_start(ng, g_prev, bands):
     """Index of the guard most violated at a segment's start (below minus its band,
     ``bands[i]`` of :func:`guard_offsets`; the largest violation relative to the band), or
-    -1: the new mode does not hold at all, so that event fires at once."""
+    -1: the new mode does not hold at all, so that event fires at once.
+
+    Parameters
+    ----------
+    ng : int
+        Number of guards [-].
+    g_prev : numpy.ndarray
+        The shifted guards at the segment's start [their units].
+    bands : numpy.ndarray
+        Their bands [their units].
+
+    Returns
+    -------
+    int
+        The guard's index, or -1 [-].
+    """
     worst, found = -1.0, -1
     for i in range(ng):
         rel = g_prev[i] / bands[i]
@@ -293,7 +451,36 @@ def step_to(t, y, f, t_hit, rtol, atol, max_step, par, mode, paper, K, vec):
     """Error-controlled steps from ``(t, y)`` (derivative ``f``) to ``t_hit`` without
     guards: the state at a located event is reached by true steps. Returns ``(status,
     nfev)`` and leaves the state at ``t_hit`` in ``y`` and its derivative in ``f``; ``K``
-    (7 x N_STATE) and ``vec`` (3 x N_STATE) are scratch."""
+    (7 x N_STATE) and ``vec`` (3 x N_STATE) are scratch.
+
+    Parameters
+    ----------
+    t : float
+        Start time [s].
+    y, f : numpy.ndarray
+        The state and its derivative, updated in place [state units, state units / s].
+    t_hit : float
+        End time [s].
+    rtol : float
+        Relative tolerance [-].
+    atol : numpy.ndarray
+        Absolute tolerances [state units].
+    max_step : float
+        Largest step [s].
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    mode : Mode
+        The segment's mode (:class:`~decel.model.layout.Mode`).
+    paper : bool
+        True for the ``"paper"`` variant, False for ``"consistent"`` [-].
+    K, vec : numpy.ndarray
+        Scratch.
+
+    Returns
+    -------
+    tuple of int
+        The :class:`~decel.solvers.settings.Status` code and the evaluations [-].
+    """
     ynew, err, tmp = vec[0], vec[1], vec[2]
     h = t_hit - t
     nfev = 1

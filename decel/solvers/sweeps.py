@@ -24,10 +24,10 @@ import numpy as np
 from decel import _validate as v
 from decel.model.energy import DISSIPATION_KEYS, budget
 from decel.model.equations import N_STATE, VARIANTS
+from decel.model.layout import Out, Series, State, param_record, param_records
 from decel.model.params import UNITS, DropParams
 from decel.solvers import kernel
 from decel.solvers.drop import check_start, initial_state
-from decel.model.layout import Out, Series, State, param_record, param_records
 from decel.solvers.settings import (
     RTOL_DEFAULT,
     RTOL_RANGE,

@@ -1,0 +1,128 @@
+"""The contact-law seam of the parameter record: a ground law id with its block, a tabulated
+force curve, and the impact speed of the current wall strike carried by the mode.
+
+Checks: a two-point table is the linear law it tabulates (the same drop, event for event); a
+dense table of the paper's shell force gives the paper's drop; the table's energy is the exact
+integral of its force (the budget closes on random valid tables); bad tables are refused with
+a message naming the field and its unit; every wall segment's ``Mode.strike`` is the speed of
+the strike that opened it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from _hyp import examples
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import decel
+from decel.model.energy import shell_energy
+from decel.model.equations import contact_elastic
+
+K_LIN = 3.0e4  # linear contact stiffness [N/m]
+BASE = decel.presets["energy-balance"]
+
+
+def _linear_pair():
+    shell = BASE.replace(a=0.0, b=0.0, K=K_LIN)
+    table = BASE.replace(ground_law="table", ground_table=((0.0, 0.0), (0.05, K_LIN * 0.05)))
+    return shell, table
+
+
+def test_a_two_point_table_is_the_linear_law():
+    shell, table = _linear_pair()
+    for e in (0.0, 1e-4, 0.01, 0.07):  # 0.07 m: beyond the last point, its slope goes on
+        assert contact_elastic(e, table, 1) == pytest.approx(contact_elastic(e, shell, 1),
+                                                             rel=1e-14, abs=1e-12)
+        assert shell_energy(table.L0 - e, table) == pytest.approx(
+            0.5 * K_LIN * e * e, rel=1e-13, abs=1e-15)
+    for variant in ("consistent", "paper"):
+        a = decel.simulate(shell, t_end=0.3, variant=variant)
+        b = decel.simulate(table, t_end=0.3, variant=variant)
+        assert [e.kind for e in a.events] == [e.kind for e in b.events]
+        np.testing.assert_allclose([e.t for e in a.events], [e.t for e in b.events],
+                                   rtol=1e-9)
+        assert b.peak_payload_acceleration == pytest.approx(a.peak_payload_acceleration,
+                                                            rel=1e-9)
+
+
+def test_a_dense_table_of_the_shell_law_gives_the_shell_drop():
+    """64 points of the paper's force (denser near e = 0, where sqrt(e) bends): the drop's
+    peaks agree within 1 %, its budget closes within the invariants' 1e-5 of the energy
+    (the table's nodes are kinks of the force that the steps cross without an event: 4e-6
+    measured, against 5e-8 for the smooth law)."""
+    e_max = 0.03
+    e = e_max * np.linspace(0.0, 1.0, 64) ** 2
+    F = [contact_elastic(x, BASE, 1) for x in e]
+    table = BASE.replace(ground_law="table", ground_table=tuple(zip(e.tolist(), F)))
+    a = decel.simulate(BASE, t_end=0.3)
+    b = decel.simulate(table, t_end=0.3)
+    assert b.peak_container_acceleration == pytest.approx(a.peak_container_acceleration,
+                                                          rel=1e-2)
+    assert b.peak_payload_acceleration == pytest.approx(a.peak_payload_acceleration, rel=1e-2)
+    scale = b.energy["total"][0]
+    assert np.max(np.abs(b.energy["residual"])) <= 1e-5 * scale
+
+
+@settings(max_examples=examples(12), deadline=None)
+@given(st.lists(st.floats(0.2, 5.0), min_size=1, max_size=8),
+       st.floats(2e3, 5e4), st.floats(1.0, 8.0))
+def test_the_budget_closes_on_random_tables(slopes, stiffness, height):
+    """A random increasing force curve (positive slopes): the table's energy is the exact
+    integral of its force, so the budget closes; the container stays above the ground."""
+    de = 0.004
+    e = [0.0]
+    F = [0.0]
+    for s in slopes:
+        e.append(e[-1] + de)
+        F.append(F[-1] + s * stiffness * de)
+    p = BASE.replace(ground_law="table", ground_table=tuple(zip(e, F)),
+                     V0=decel.impact_speed(height), k=3000.0)
+    try:
+        r = decel.simulate(p, t_end=0.15)
+    except decel.SolverError as exc:  # a soft curve may bottom out or crush: named reasons
+        assert "deflection" in str(exc)
+        return
+    scale = 0.5 * (p.M + p.m) * p.V0**2
+    assert np.max(np.abs(r.energy["residual"])) <= 1e-5 * scale
+    assert r.ground_force.min() >= -1e-6 * (p.M + p.m) * p.g
+    assert r.Z.min() > 0.0
+
+
+@pytest.mark.parametrize("table, match", [
+    (((0.0, 0.0),), "2 to 64"),
+    (((0.001, 0.0), (0.01, 5.0)), "first point"),
+    (((0.0, 0.0), (0.01, 5.0), (0.01, 6.0)), "increase strictly"),
+    (((0.0, 0.0), (0.01, -5.0)), "F \\[N\\]"),
+    (((0.0, 0.0), (0.01, math.nan)), "F \\[N\\]"),
+    (((0.0, 0.0), (0.01, 0.0)), "ends flat"),
+    ((("a", 1.0), (0.01, 5.0)), "pairs"),
+])
+def test_bad_tables_are_refused_by_name(table, match):
+    with pytest.raises(ValueError, match=match):
+        BASE.replace(ground_law="table", ground_table=table)
+
+
+def test_unknown_laws_are_refused_by_name():
+    with pytest.raises(ValueError, match="ground_law"):
+        BASE.replace(ground_law="hertz")
+    with pytest.raises(ValueError, match="wall_law"):
+        BASE.replace(wall_law="rigid")
+
+
+def test_each_wall_segment_carries_its_strike_speed():
+    """The seam of restitution-based wall laws: the mode of a wall segment holds the speed of
+    the strike that opened it (the event's speed), 0 outside wall contact."""
+    r = decel.simulate(decel.presets["concrete-2m"], t_end=0.3)
+    strikes = [e for e in r.events if e.kind == "wall"]
+    assert strikes
+    for seg in r.segments:
+        if seg.mode.wall == 0:
+            assert seg.mode.strike == 0.0
+    for ev in strikes:
+        after = [s for s in r.segments if s.t0 == ev.t and s.mode.wall != 0]
+        assert after and all(s.mode.strike == ev.speed for s in after)
+        assert ev.speed > 0.0
