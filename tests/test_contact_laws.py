@@ -51,9 +51,9 @@ def test_a_two_point_table_is_the_linear_law():
 
 def test_a_dense_table_of_the_shell_law_gives_the_shell_drop():
     """64 points of the paper's force (denser near e = 0, where sqrt(e) bends): the drop's
-    peaks agree within 1 %, its budget closes within the invariants' 1e-5 of the energy
-    (the table's nodes are kinks of the force that the steps cross without an event: 4e-6
-    measured, against 5e-8 for the smooth law)."""
+    peaks agree within 0.1 % (2e-5 measured), and its budget closes as tightly as the smooth
+    law's (7e-8 of the energy measured): each node of the table is an event, so no step
+    straddles a kink of the force (when the nodes were crossed inside steps, 4e-6)."""
     e_max = 0.03
     e = e_max * np.linspace(0.0, 1.0, 64) ** 2
     F = [contact_elastic(x, BASE, 1) for x in e]
@@ -61,10 +61,11 @@ def test_a_dense_table_of_the_shell_law_gives_the_shell_drop():
     a = decel.simulate(BASE, t_end=0.3)
     b = decel.simulate(table, t_end=0.3)
     assert b.peak_container_acceleration == pytest.approx(a.peak_container_acceleration,
-                                                          rel=1e-2)
-    assert b.peak_payload_acceleration == pytest.approx(a.peak_payload_acceleration, rel=1e-2)
+                                                          rel=1e-3)
+    assert b.peak_payload_acceleration == pytest.approx(a.peak_payload_acceleration, rel=1e-3)
+    assert sum(ev.kind == "phase" for ev in b.events) >= 20  # the nodes, crossed and back
     scale = b.energy["total"][0]
-    assert np.max(np.abs(b.energy["residual"])) <= 1e-5 * scale
+    assert np.max(np.abs(b.energy["residual"])) <= 1e-6 * scale
 
 
 @settings(max_examples=examples(12), deadline=None)

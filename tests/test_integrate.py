@@ -165,7 +165,7 @@ def test_root_on_the_interpolant_is_brentqs():
     g1 = guard_at(kind, ynew, par, MODE, False)
     assert guard_at(kind, y, par, MODE, False) > 0.0 > g1
     tmp = np.zeros(N_STATE)
-    s = root_on_step(kind, 0.0, g1, 1.0, y, K, h, par, MODE, False, tmp)
+    s = root_on_step(kind, 0.0, 0.0, g1, 1.0, y, K, h, par, MODE, False, tmp)
 
     def g(frac):
         out = np.zeros(N_STATE)

@@ -12,6 +12,7 @@ import os
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -257,3 +258,43 @@ def test_kernel_grows_its_buffers():
     p = decel.presets["energy-balance"]
     r = decel.simulate(p, t_end=0.3, max_step=1e-5)  # > 4096 samples
     assert r.t.size > 4 * 4096 and math.isfinite(r.peak_payload_acceleration)
+
+
+_PEAK = """
+import decel
+p = decel.presets["energy-balance"]
+print(repr(decel.simulate(p, t_end=0.3).peak_payload_acceleration))
+"""
+
+
+@pytest.mark.slow
+def test_an_edit_of_the_model_reaches_the_cached_engine(tmp_path):
+    """numba keys a cached function on its own source file; the drivers in kernel.py
+    inline the model of equations.py. The engine's cache is keyed on all its sources
+    (decel._jit.ENGINE_STAMP), so an edit of the model alone is compiled in, not served stale
+    from the cache: after the spring force is doubled in a copy of the package, its compiled
+    run gives the drop its plain-Python run gives (``NUMBA_DISABLE_JIT=1``), not the old
+    one."""
+    import shutil
+
+    pkg = Path(decel.__file__).resolve().parent
+    shutil.copytree(pkg, tmp_path / "decel", ignore=shutil.ignore_patterns("__pycache__"))
+    env = dict(os.environ, PYTHONPATH=str(tmp_path))
+    env.pop("NUMBA_CACHE_DIR", None)
+
+    def peak(**extra):
+        proc = subprocess.run([sys.executable, "-c", _PEAK], env={**env, **extra}, cwd=tmp_path,
+                              capture_output=True, text=True, timeout=600, check=True)
+        return float(proc.stdout.strip().splitlines()[-1])
+
+    p = decel.presets["energy-balance"]
+    before = peak()
+    assert before == pytest.approx(decel.simulate(p, t_end=0.3).peak_payload_acceleration,
+                                   rel=1e-12)
+    source = tmp_path / "decel" / "model" / "equations.py"
+    text = source.read_text()
+    assert text.count("f = -4.0 * par.k * z") == 1
+    source.write_text(text.replace("f = -4.0 * par.k * z", "f = -8.0 * par.k * z"))
+    after = peak()
+    assert abs(after / before - 1.0) > 1e-4  # the edit shows
+    assert after == pytest.approx(peak(NUMBA_DISABLE_JIT="1"), rel=1e-9)

@@ -166,3 +166,20 @@ def test_oracle_linear_contact_with_gravity_and_gap(variant):
     assert o.times == pytest.approx([t_touch, t_lift], abs=1e-12)
     assert o.Zdot[0] == pytest.approx(v_hit, rel=1e-10)
     assert o.residual <= 1e-10 * o.E0
+
+
+def test_a_turn_and_turn_back_inside_one_step_is_on_time():
+    """The container comes to rest (Z-turn), starts back and turns again within one step of
+    the next segment: its Z-turn guard starts on its boundary (shifted by its band) and the
+    true crossing is on the way down inside that step. Found from the interpolant
+    (``decel.solvers.stepper.rise_on_step``) it agrees with the oracle to 1e-8 s; the shifted
+    guard alone fired 1.1e-5 s late (decel 54ed21a)."""
+    p = decel.presets["energy-balance"].replace(Delta=858.78, delta=8.0, k=5887.87, A=0.0,
+                                               V0=8.662, m=0.7718)
+    r = decel.simulate(p, t_end=0.3)
+    o = drop(p, 0.3)
+    kinds = [e.kind.replace("-", "_") for e in r.events]
+    assert kinds == list(o.kinds)
+    assert kinds[:2] == ["Z_turn", "Z_turn"]
+    assert abs(r.events[1].t - o.times[1]) < 1e-8
+    np.testing.assert_allclose([e.t for e in r.events], o.times, rtol=0, atol=1e-6)

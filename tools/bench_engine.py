@@ -12,6 +12,10 @@ untimed round), and the medians and their ratios ``after / before`` are printed 
   with ``--grid``;
 
 and, beside them, the steps per drop and the nanoseconds per step of the 200-drop sweep.
+Last, the per-step floor: a minimal Dormand-Prince 5(4) step written here by hand (seven
+stages, the error estimate and its norm, no events, no control), compiled with numba on the
+same right-hand side (:func:`decel.model.equations.rhs_into`) and timed on one core against
+the engine's nanoseconds per step on one core (a 200-drop sweep with ``workers=1``).
 
 Usage::
 
@@ -22,6 +26,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -82,6 +87,67 @@ def probe(package_parent: Path, grid: bool) -> dict:
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
+def floor(n_steps: int = 200_000) -> tuple[float, float]:
+    """``(floor, engine)``: nanoseconds per step of a hand-written compiled DP5(4) step of
+    the drop's right-hand side, and of the engine (this checkout's), both on one core."""
+    import time
+
+    import numba
+    import numpy as np
+
+    import decel
+    from decel.model.equations import Mode, rhs_into
+    from decel.model.layout import N_STATE, param_record
+    from decel.solvers.stepper import DP_A, DP_B, DP_E
+
+    a = np.zeros((7, 6))
+    for i, row in enumerate(DP_A):
+        a[i, :len(row)] = row
+    b, e = np.array(DP_B + (0.0,)), np.array(DP_E)
+
+    @numba.njit
+    def steps(y, par, mode, h, n, a, b, e, atol, rtol):
+        k = np.zeros((7, y.size))
+        tmp = np.empty(y.size)
+        rhs_into(y, par, mode, False, k[0])
+        acc = 0.0
+        for _ in range(n):
+            for s in range(1, 7):
+                for j in range(y.size):
+                    x = 0.0
+                    for q in range(s):
+                        x += (a[s, q] if s < 6 else b[q]) * k[q, j]
+                    tmp[j] = y[j] + h * x
+                rhs_into(tmp, par, mode, False, k[s])
+            err = 0.0
+            for j in range(12):
+                x = 0.0
+                for q in range(7):
+                    x += e[q] * k[q, j]
+                sc = atol[j] + rtol * max(abs(y[j]), abs(tmp[j]))
+                err += (h * x / sc) ** 2
+            acc += math.sqrt(err / 12.0)
+            y[:] = tmp
+            k[0, :] = k[6]
+        return acc
+
+    p = decel.presets["energy-balance"]
+    par, mode = param_record(p), Mode(True, 1, -1, 1)
+    atol = 1e-8 * decel.solvers.settings.tolerance_scale(p)
+    y0 = np.zeros(N_STATE)
+    y0[0], y0[1] = p.L0 - 1e-3, -1.0
+    steps(y0.copy(), par, mode, 1e-7, 10, a, b, e, atol, 1e-8)  # compile
+    t0 = time.perf_counter()
+    steps(y0.copy(), par, mode, 1e-7, n_steps, a, b, e, atol, 1e-8)
+    t_floor = (time.perf_counter() - t0) / n_steps
+    ks = np.linspace(300.0, 5000.0, 200)
+    decel.sweep(p, over={"k": ks[:4]}, t_end=0.3, workers=1)
+    t0 = time.perf_counter()
+    sw = decel.sweep(p, over={"k": ks}, t_end=0.3, workers=1)
+    t_engine = (time.perf_counter() - t0) / float(np.sum(sw.nsteps))
+    return t_floor * 1e9, t_engine * 1e9
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--before", required=True, help="git revision of the engine before")
@@ -111,6 +177,10 @@ def main(argv: list[str] | None = None) -> int:
             steps = statistics.median(r[f"steps {name}"] for r in runs[label])
             print(f"  {label:6s} {name}: {steps:.0f} steps per drop, "
                   f"{t / (200 * steps) * 1e9:.0f} ns per step (2 cores)")
+    t_floor, t_engine = floor()
+    print(f"per-step floor (one core, energy-balance): a hand-written DP5(4) step of the same "
+          f"right-hand side {t_floor:.0f} ns; the engine {t_engine:.0f} ns per step "
+          f"({t_engine / t_floor:.2f}x the floor)")
     return 0
 
 

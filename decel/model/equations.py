@@ -81,7 +81,7 @@ from decel.model.params import DropParams
 
 __all__ = ["Mode", "Forces", "VARIANTS", "N_STATE", "forces", "rhs", "contact_elastic",
            "wall_penetration", "wall_force", "forces_at", "rhs_into", "elastic_at",
-           "penetration_at", "wall_at", "table_force", "as_mode"]
+           "penetration_at", "wall_at", "table_force", "table_interval", "as_mode"]
 
 _Z, _ZD, _z, _zD = int(State.Z), int(State.Zd), int(State.z), int(State.zd)
 
@@ -127,9 +127,11 @@ class Forces(NamedTuple):
 
 # ----------------------------------------------------------------------------- compiled
 @jit()
-def table_force(par, e):
-    """Elastic force [N] of the ground's tabulated curve at deflection ``e`` [m] >= 0:
-    linear between the points of ``par.table_e``, ``par.table_F`` and beyond the last.
+def table_interval(par, e):
+    """The interval of the ground's table that holds deflection ``e`` [m]: ``i`` for
+    ``table_e[i-1] <= e < table_e[i]`` (1 to ``table_n - 1``), ``table_n`` beyond the last
+    point. The engine keeps it as the mode's ``phase`` (each node is an event, so that no step
+    straddles a kink of the force).
 
     Parameters
     ----------
@@ -140,21 +142,45 @@ def table_force(par, e):
 
     Returns
     -------
+    int
+        The interval [-].
+    """
+    i = 1
+    while i < par.table_n and e >= par.table_e[i]:
+        i += 1
+    return i
+
+
+@jit()
+def table_force(par, e, interval):
+    """Elastic force [N] of the ground's tabulated curve at deflection ``e`` [m] on its
+    ``interval`` (:func:`table_interval`): the straight line through the interval's two
+    points (beyond the last point, through the last two).
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    e : float
+        Deflection [m], >= 0.
+    interval : int
+        The table's interval, 1 to ``table_n`` [-].
+
+    Returns
+    -------
     float
         Elastic force of the ground [N].
     """
-    n = par.table_n
-    i = 0
-    while i < n - 2 and e > par.table_e[i + 1]:
-        i += 1
+    i = min(max(interval, 1), par.table_n - 1) - 1  # the segment's left point
     slope = (par.table_F[i + 1] - par.table_F[i]) / (par.table_e[i + 1] - par.table_e[i])
     return par.table_F[i] + slope * (e - par.table_e[i])
 
 
 @jit()
 def elastic_at(par, e, phase):
-    """Elastic contact force [N] of the ground law at deflection ``e`` [m] (>= 0) in shell
-    ``phase`` (1 or 2; the table law has no phases): compiled core of
+    """Elastic contact force [N] of the ground law at deflection ``e`` [m] (>= 0) in
+    ``phase``: the shell phase (1 or 2) of the ``"shell"`` law, the table's interval
+    (:func:`table_interval`) of the ``"table"`` law. Compiled core of
     :func:`contact_elastic`.
 
     Parameters
@@ -164,7 +190,7 @@ def elastic_at(par, e, phase):
     e : float
         Deflection ``L0 - Z`` [m], >= 0.
     phase : int
-        Shell phase, 1 or 2 [-].
+        Shell phase, 1 or 2, or the table's interval [-].
 
     Returns
     -------
@@ -172,7 +198,7 @@ def elastic_at(par, e, phase):
         Upward elastic force of the ground on the container [N].
     """
     if par.ground_law == GROUND_TABLE:
-        return table_force(par, e)
+        return table_force(par, e, phase)
     r = math.sqrt(e)
     if phase == 1:
         return par.a * r + par.K * e + par.b * e * e
@@ -414,7 +440,7 @@ def contact_elastic(e: float, p: DropParams, phase: int) -> float:
         ``c`` [N] are read, for ``"table"`` its ``ground_table``.
     phase : int
         Shell phase [-]: 1 gives ``a sqrt(e) + K e + b e^2``, any other value the phase II
-        force ``4 a sqrt(e) + K e + c`` (the table law has no phases).
+        force ``4 a sqrt(e) + K e + c`` (the table law ignores it: the curve at ``e``).
 
     Returns
     -------
@@ -426,7 +452,10 @@ def contact_elastic(e: float, p: DropParams, phase: int) -> float:
     >>> round(contact_elastic(1e-4, DropParams(), 1), 6)     # 6000 sqrt(1e-4)
     60.0
     """
-    return float(elastic_at(param_record(p), float(e), int(phase)))
+    par = param_record(p)
+    if par.ground_law == GROUND_TABLE:
+        phase = table_interval(par, float(e))
+    return float(elastic_at(par, float(e), int(phase)))
 
 
 def forces(y, p: DropParams, mode: Mode, variant: str) -> Forces:

@@ -22,7 +22,7 @@ import numpy as np
 
 from decel._jit import jit
 from decel.model.equations import _variant, as_mode, forces_at, penetration_at
-from decel.model.layout import GROUND_SHELL, Mode, State, param_record
+from decel.model.layout import GROUND_TABLE, Mode, State, param_record
 from decel.model.params import DropParams
 
 __all__ = ["EventKind", "EventRow", "EVENT_TABLE", "EVENT_KINDS", "LIFT_DEFLECTION",
@@ -57,7 +57,9 @@ EVENT_TABLE: tuple[EventRow, ...] = (
     EventRow("touch", "Z - L0 (airborne)", "contact on, phase I"),
     EventRow("lift", "L0 - Z (contact)", "contact off"),
     EventRow("bottom", "Z (contact)", "error: the deflection reached L0"),
-    EventRow("phase", "e_c - e (phase I) / e - e_c (phase II)", "phase II / phase I"),
+    EventRow("phase", "e_c - e (phase I) / e - e_c (phase II); for a tabulated ground, the "
+             "distance to the nearer node of the current interval",
+             "phase II / phase I; the table's next interval"),
     EventRow("Z-turn", "sZ Zd (container sliding)",
              "stick if the holding force <= Delta, else slide back"),
     EventRow("Z-release", "Delta - |phi_Z| (container stuck)", "slide along the net force"),
@@ -200,6 +202,28 @@ def direction(v, current):
 
 
 @jit()
+def _table_upper(par, e, interval):
+    """Whether deflection ``e`` [m] is nearer the upper node of the table's ``interval``
+    (:func:`decel.model.equations.table_interval`) than the lower one (beyond the last
+    node only the lower one counts, in the first interval only the upper one) [-]."""
+    if interval >= par.table_n:
+        return False
+    if interval <= 1:
+        return True
+    return par.table_e[interval] - e < e - par.table_e[interval - 1]
+
+
+@jit()
+def _table_margin(par, e, interval):
+    """The guard of the table's nodes: the distance [m] from ``e`` to the nearer node of
+    ``interval`` that bounds it (the lower node of the first interval is e = 0, the lift's
+    guard; beyond the last node there is no upper one)."""
+    if _table_upper(par, e, interval):
+        return par.table_e[interval] - e
+    return e - par.table_e[interval - 1]
+
+
+@jit()
 def _with(mode, phase, sZ, sz, grip, wall, strike):
     return Mode(mode.contact, phase, sZ, sz, grip, wall, strike)
 
@@ -237,6 +261,8 @@ def guard_at(kind, y, par, mode, paper):
     if kind == _CRUSH:
         return 2.0 * par.clearance - (par.L0 - y[_Z])
     if kind == _PHASE:
+        if par.ground_law == GROUND_TABLE:
+            return _table_margin(par, par.L0 - y[_Z], mode.phase)
         s = 1.0 if mode.phase == 1 else -1.0
         return s * (par.e_c - (par.L0 - y[_Z]))
     if kind == _ZTURN:
@@ -293,6 +319,8 @@ def guard_slope_at(kind, y, f, par, mode):
     if kind == _LIFT:
         return -y[_ZD]
     if kind == _PHASE:
+        if par.ground_law == GROUND_TABLE:  # d/dt of min(e - e_lo, e_hi - e)
+            return y[_ZD] if _table_upper(par, par.L0 - y[_Z], mode.phase) else -y[_ZD]
         return y[_ZD] if mode.phase == 1 else -y[_ZD]
     if kind == _ZTURN:
         return mode.sZ * f[_ZD]
@@ -334,8 +362,8 @@ def guards_of(par, mode, paper, kinds):
         kinds[n] = _LIFT
         kinds[n + 1] = _BOTTOM
         n += 2
-        if par.ground_law == GROUND_SHELL and not math.isinf(par.e_c):
-            kinds[n] = _PHASE
+        if par.ground_law == GROUND_TABLE or not math.isinf(par.e_c):
+            kinds[n] = _PHASE  # the shell's phase change, or the table's next node
             n += 1
         if not paper and par.payload:
             kinds[n] = _CRUSH
@@ -463,8 +491,12 @@ def switch_at(kind, y, par, mode, paper):
     if kind == _LIFT:
         return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), kind
     if kind == _PHASE:
-        return _with(mode, 3 - mode.phase, mode.sZ, mode.sz, mode.grip, mode.wall,
-                     mode.strike), kind
+        if par.ground_law == GROUND_TABLE:  # the next interval of the table
+            up = _table_upper(par, par.L0 - y[_Z], mode.phase)
+            phase = mode.phase + 1 if up else mode.phase - 1
+        else:
+            phase = 3 - mode.phase
+        return _with(mode, phase, mode.sZ, mode.sz, mode.grip, mode.wall, mode.strike), kind
     if kind == _ZTURN:
         y[_ZD] = 0.0
         return _with(mode, mode.phase, container_turn(y, par, mode, paper), mode.sz,

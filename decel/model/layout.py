@@ -82,7 +82,9 @@ class Mode(NamedTuple):
     contact : bool
         The container is in its geometric contact range (``0 <= Z <= L0``) [-].
     phase : int
-        Shell phase, 1 (flattened) or 2 (buckled) [-].
+        Shell phase, 1 (flattened) or 2 (buckled); for the ``"table"`` ground law, the
+        table's interval that holds the deflection (``decel.model.equations.table_interval``)
+        [-].
     sZ : int
         Sign used for the container velocity in the sign terms, +1/-1, or 0 when the
         container sticks (only in contact with ``Delta > 0``) [-].

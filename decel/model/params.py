@@ -169,8 +169,9 @@ class DropParams:
     ground_law : str
         The ground's elastic contact law [-]: ``"shell"`` (default, the paper's energies
         with ``a``, ``K``, ``b``, ``c`` and ``e_c``) or ``"table"`` (the force curve
-        ``ground_table``; ``a``, ``b``, ``c``, ``K`` and ``e_c`` are then not read, and
-        there is no phase change).
+        ``ground_table``; ``a``, ``b``, ``c``, ``K`` and ``e_c`` are then not read; each
+        node of the table is an event, the ``"phase"`` row of the event table, so that no
+        step straddles a kink of the force).
     ground_table : tuple of (float, float)
         For ``ground_law="table"``: points ``(e, F)`` of the elastic force ``F`` [N] at
         deflection ``e`` [m], ``e`` strictly increasing from 0, ``F >= 0``, 2 to

@@ -61,6 +61,7 @@ from decel.model.events import (
     switch_at,
 )
 from decel.model.layout import (
+    GROUND_SHELL,
     MODE_DTYPE,
     N_COUNT,
     N_OUT,
@@ -87,6 +88,7 @@ from decel.solvers.stepper import (
     error_norm,
     first_step,
     guard_offsets,
+    rise_on_step,
     root_on_step,
     step_to,
     violated_at_start,
@@ -299,9 +301,26 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             for i in range(ng):
                 if not armed[i]:
                     continue
+                if offs[i] != 0.0 and g_new[i] - offs[i] <= 0.0:
+                    # shifted (on its boundary at the segment's start) and not positive at
+                    # the step's end: did the true guard rise above zero and fall back
+                    # inside the step? Then its way down is the event
+                    if not have_mid:
+                        dp_dense(y, K, h, 0.5, ymid)
+                        have_mid = True
+                    s_pos = rise_on_step(kinds[i], g_prev[i] - offs[i],
+                                         guard_at(kinds[i], ymid, par, mode, paper),
+                                         g_new[i] - offs[i], y, K, h, par, mode, paper, dtmp)
+                    if s_pos >= 0.0:
+                        s_hit = root_on_step(kinds[i], 0.0, s_pos, g_new[i] - offs[i], 1.0,
+                                             y, K, h, par, mode, paper, dtmp)
+                        if t + s_hit * h < t_hit:
+                            first = i
+                            t_hit = t + s_hit * h
+                        continue
                 if g_new[i] <= 0.0:
-                    s_hit = root_on_step(kinds[i], offs[i], g_new[i], 1.0, y, K, h, par, mode,
-                                         paper, dtmp)
+                    s_hit = root_on_step(kinds[i], offs[i], 0.0, g_new[i], 1.0, y, K, h, par,
+                                         mode, paper, dtmp)
                 else:  # positive at both ends: a dip below zero inside the step?
                     # a guard of a length or a speed falls at the start and rises at the end
                     # around an interior minimum; for one that does not, there is none
@@ -326,8 +345,8 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
                                         par, mode, paper, dtmp)
                     if s_neg < 0.0:
                         continue
-                    s_hit = root_on_step(kinds[i], offs[i], -1.0, s_neg, y, K, h, par, mode,
-                                         paper, dtmp)
+                    s_hit = root_on_step(kinds[i], offs[i], 0.0, -1.0, s_neg, y, K, h, par,
+                                         mode, paper, dtmp)
                 if t + s_hit * h < t_hit:
                     first = i
                     t_hit = t + s_hit * h
@@ -466,7 +485,8 @@ def sample_forces(par, paper, ys, seg_of, seg_mode, n):
         mode = mode_of(seg_mode[seg_of[i]])
         fr = forces_at(ys[i], par, mode, paper)
         Zdd[i], zdd[i], fc[i], gf[i], wf[i] = fr.Zdd, fr.zdd, fr.elastic, fr.ground, fr.wall
-        ph[i] = mode.phase if mode.contact and (mode.grip or paper) else 0
+        pushes = mode.contact and (mode.grip or paper)
+        ph[i] = (mode.phase if par.ground_law == GROUND_SHELL else 1) if pushes else 0
     return Zdd, zdd, fc, ph, gf, wf
 
 

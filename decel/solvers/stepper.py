@@ -28,7 +28,7 @@ from decel.solvers.settings import SETTINGS, Status, guard_family, guard_scale, 
 
 __all__ = ["SolverError", "DP_A", "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR",
            "MAX_FACTOR", "ORDER_EXP", "LAST_STEP_SLACK", "GOLDEN", "dp_step", "dp_dense",
-           "error_norm", "root_on_step", "dip_on_step", "step_to", "first_step",
+           "error_norm", "root_on_step", "dip_on_step", "rise_on_step", "step_to", "first_step",
            "guard_offsets", "violated_at_start"]
 
 # Dormand-Prince 5(4) tableau (identical to scipy.integrate.RK45)
@@ -228,10 +228,10 @@ def _g_dense(kind, off, s, y, K, h, par, mode, paper, tmp):
 
 
 @jit()
-def root_on_step(kind, off, g1, s1, y, K, h, par, mode, paper, tmp):
-    """Fraction of the step in ``[0, s1]`` where the guard plus ``off`` vanishes (``g1`` its
-    value at ``s1``, not positive), on the step's dense output: scipy's ``brentq`` (xtol
-    1e-15, rtol 4 eps), step for step [-].
+def root_on_step(kind, off, s0, g1, s1, y, K, h, par, mode, paper, tmp):
+    """Fraction of the step in ``[s0, s1]`` where the guard plus ``off`` vanishes (``g1`` its
+    value at ``s1``, not positive; positive at ``s0``), on the step's dense output: scipy's
+    ``brentq`` (xtol 1e-15, rtol 4 eps), step for step [-].
 
     Parameters
     ----------
@@ -241,8 +241,8 @@ def root_on_step(kind, off, g1, s1, y, K, h, par, mode, paper, tmp):
         The guard's shift [its unit].
     g1 : float
         The shifted guard at ``s1`` [its unit], <= 0.
-    s1 : float
-        Right end of the bracket, a fraction of the step [-].
+    s0, s1 : float
+        Ends of the bracket, fractions of the step [-].
     y : numpy.ndarray
         The state at the start of the step [state units].
     K : numpy.ndarray
@@ -265,13 +265,13 @@ def root_on_step(kind, off, g1, s1, y, K, h, par, mode, paper, tmp):
     """
     if g1 == 0.0:
         return s1
-    lo = _g_dense(kind, off, 0.0, y, K, h, par, mode, paper, tmp)
+    lo = _g_dense(kind, off, s0, y, K, h, par, mode, paper, tmp)
     if lo <= 0.0:
-        return 0.0
+        return s0
     hi = _g_dense(kind, off, s1, y, K, h, par, mode, paper, tmp)
     if hi > 0.0:
         return s1
-    xpre, xcur = 0.0, s1
+    xpre, xcur = s0, s1
     fpre, fcur = lo, hi
     xblk = fblk = spre = scur = 0.0
     for _ in range(_ROOT_ITERS):
@@ -352,25 +352,79 @@ def dip_on_step(kind, off, g0, gm, g1, y, K, h, par, mode, paper, tmp):
         return 0.5
     if not parabola_dips(g0, gm, g1):
         return -1.0
+    return _golden(kind, off, 1.0, y, K, h, par, mode, paper, tmp)
+
+
+@jit()
+def rise_on_step(kind, g0, gm, g1, y, K, h, par, mode, paper, tmp):
+    """The mirror of :func:`dip_on_step` for a guard not positive at both ends of a step:
+    where does it rise above zero inside it? A guard shifted at a segment's start (on its
+    boundary, :func:`guard_offsets`) that becomes positive and falls back within one step
+    crosses zero on the way down: that is its event (a container that turns and turns back
+    inside one step), not the later instant the shifted guard would fire.
+
+    Parameters
+    ----------
+    kind : int
+        The guard's :class:`~decel.model.events.EventKind` code [-].
+    g0, gm, g1 : float
+        The (unshifted) guard at the start, midpoint and end, ``g0`` and ``g1`` not
+        positive [its unit].
+    y : numpy.ndarray
+        The state at the start of the step [state units].
+    K : numpy.ndarray
+        The step's seven stages, shape ``(7, N_STATE)`` [state units / s].
+    h : float
+        The step size [s].
+    par : numpy.record
+        The drop's parameter record [SI].
+    mode : Mode
+        The segment's mode.
+    paper : bool
+        True for the ``"paper"`` variant [-].
+    tmp : numpy.ndarray
+        Scratch [state units].
+
+    Returns
+    -------
+    float
+        A fraction of the step where the guard is positive, or -1 [-].
+    """
+    if gm > 0.0:
+        return 0.5
+    if not parabola_dips(-g0, -gm, -g1):
+        return -1.0
+    return _golden(kind, 0.0, -1.0, y, K, h, par, mode, paper, tmp)
+
+
+@jit()
+def _golden(kind, off, sgn, y, K, h, par, mode, paper, tmp):
+    """Golden-section search of the minimum of ``sgn (guard + off)`` on a step's dense
+    output; returns the first fraction found where it is not positive (``sgn = 1``: a dip)
+    or negative (``sgn = -1``: a rise above zero), else -1 [-]."""
     a, b = 0.0, 1.0
     c = b - GOLDEN * (b - a)
     d = a + GOLDEN * (b - a)
-    gc = _g_dense(kind, off, c, y, K, h, par, mode, paper, tmp)
-    gd = _g_dense(kind, off, d, y, K, h, par, mode, paper, tmp)
+    gc = sgn * _g_dense(kind, off, c, y, K, h, par, mode, paper, tmp)
+    gd = sgn * _g_dense(kind, off, d, y, K, h, par, mode, paper, tmp)
     for _ in range(_DIP_ITERS):
-        if gc <= 0.0:
+        if gc <= 0.0 and (sgn > 0.0 or gc < 0.0):
             return c
-        if gd <= 0.0:
+        if gd <= 0.0 and (sgn > 0.0 or gd < 0.0):
             return d
         if gc < gd:
             b, d, gd = d, c, gc
             c = b - GOLDEN * (b - a)
-            gc = _g_dense(kind, off, c, y, K, h, par, mode, paper, tmp)
+            gc = sgn * _g_dense(kind, off, c, y, K, h, par, mode, paper, tmp)
         else:
             a, c, gc = c, d, gd
             d = a + GOLDEN * (b - a)
-            gd = _g_dense(kind, off, d, y, K, h, par, mode, paper, tmp)
-    return c if gc <= 0.0 else (d if gd <= 0.0 else -1.0)
+            gd = sgn * _g_dense(kind, off, d, y, K, h, par, mode, paper, tmp)
+    if gc <= 0.0 and (sgn > 0.0 or gc < 0.0):
+        return c
+    if gd <= 0.0 and (sgn > 0.0 or gd < 0.0):
+        return d
+    return -1.0
 
 
 
