@@ -56,6 +56,31 @@ def test_variables_set_the_drop():
     assert [p.V0 for p in drops] == pytest.approx([math.sqrt(2 * G * h) for h in (1.0, 2.0)])
 
 
+def test_the_elastic_shell_law_sets_a_tabulated_ground():
+    """contact_law="elastic": the thickness sets the elastic shell's force curve (16x the
+    printed law's), a tabulated ground, and the designed drop runs on it."""
+    shell = {k: PRINTED_SHELL[k] for k in ("E", "R", "nu")}
+    with pytest.raises(ValueError, match="make 'h'"):
+        Problem(base=BASE, variables={"k": (1e3, 1e4)}, shell=shell, contact_law="elastic")
+    with pytest.raises(ValueError, match="contact_law"):
+        Problem(base=BASE, variables={"h": (3e-3, 6e-3)}, shell=shell, contact_law="fe")
+    prob = Problem(base=BASE, variables={"h": (3e-3, 6e-3)}, shell=shell,
+                   contact_law="elastic")
+    d = prob.design({"h": 4.78e-3})
+    printed = Problem(base=BASE, variables={"h": (3e-3, 6e-3)}, shell=shell).design(
+        {"h": 4.78e-3})
+    assert d.ground_law == "table" and d.h_wall == 4.78e-3 and len(d.ground_table) == 64
+    e = 8e-3
+    F_elastic = decel.model.contact_elastic(e, d, 1)
+    a, b, _ = force_coefficients(E=shell["E"], h=4.78e-3, R=shell["R"], nu=shell["nu"])
+    assert 170.0 < F_elastic < 215.0 and 10.0 < a * math.sqrt(e) + b * e * e < 13.0
+    r = decel.simulate(scenario_drops(prob, d)[0], t_end=0.1)
+    assert np.max(np.abs(r.energy["residual"])) <= 1e-6 * r.energy["total"][0]
+    soft = scenario_drops(prob, printed.replace(K=0.0))[0]  # the printed law alone
+    with pytest.raises(decel.SolverError, match="deflection reached L0"):
+        decel.simulate(soft, t_end=0.1)  # bottoms out where the elastic shell holds
+
+
 @pytest.fixture(scope="module")
 def one_d():
     prob = Problem(base=BASE, variables={"k": (2000.0, 1e5)}, heights=(1.0, 2.0))

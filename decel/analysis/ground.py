@@ -151,8 +151,9 @@ def on_ground(params: DropParams, ground: Ground) -> DropParams:
     Returns
     -------
     DropParams
-        A copy of ``params`` with ``a`` [N/m^(1/2)], ``b`` [N/m^2], ``c`` [N] and ``K``
-        [N/m] times ``ground.stiffness_scale``, ``A + ground.damping`` [N s/m] and
+        A copy of ``params`` with ``a`` [N/m^(1/2)], ``b`` [N/m^2], ``c`` [N], ``K``
+        [N/m] and the forces of a ``ground_table`` [N] times ``ground.stiffness_scale``,
+        ``A + ground.damping`` [N s/m] and
         ``B + ground.drag`` [kg/m]; every other field unchanged.
 
     Raises
@@ -174,8 +175,10 @@ def on_ground(params: DropParams, ground: Ground) -> DropParams:
         raise ValueError(f"ground = {ground!r}: must be a decel.analysis.ground.Ground "
                          "(see ground())")
     s = ground.stiffness_scale
+    table = tuple((e, s * F) for e, F in params.ground_table)  # a tabulated ground's forces
     return params.replace(a=s * params.a, b=s * params.b, c=s * params.c, K=s * params.K,
-                          A=params.A + ground.damping, B=params.B + ground.drag)
+                          A=params.A + ground.damping, B=params.B + ground.drag,
+                          ground_table=table)
 
 
 def ground(name: str) -> Ground:

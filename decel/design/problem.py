@@ -7,9 +7,12 @@ payload and contact the designer starts from):
 - ``"pretension"``: ``l1 / l0`` [-], >= 1 (the springs' rest length ``l0 = l1 / pretension``,
   their mounted length ``l1`` fixed by the container);
 - ``"alpha"``: the payload's viscous damping [N s/m];
-- ``"h"``: the container's shell thickness [m], through the thin-shell contact law of
-  :mod:`decel.contact` (``a, b, c, e_c`` and the wall thickness ``h_wall`` follow; needs the
-  shell's ``E``, ``R`` and ``nu``).
+- ``"h"``: the container's shell thickness [m], through a contact law of the shell
+  (``Problem.contact_law``): ``"printed"``, the paper's thin-shell law of
+  :mod:`decel.contact.printed` (``a, b, c, e_c`` follow), or ``"elastic"``, the elastic
+  shell's own force curve (:func:`decel.contact.elastic.elastic_ground_table`, about 16 times
+  stiffer, as a tabulated ground); the wall thickness ``h_wall`` follows; needs the shell's
+  ``E``, ``R`` and ``nu``.
 
 A scenario is one drop height [m] on one ground (:class:`decel.analysis.ground.Ground`, or
 None for the base's own contact); a design is judged on every scenario at once.
@@ -24,10 +27,11 @@ from types import MappingProxyType
 
 from decel import _validate as v
 from decel.analysis.ground import Ground, on_ground
-from decel.contact import critical_deflection, force_coefficients
+from decel.contact import critical_deflection, elastic_ground_table, force_coefficients
 from decel.model.params import DropParams, impact_speed
 
-__all__ = ["Problem", "VARIABLES", "OBJECTIVES", "scenario_drops", "dropped"]
+__all__ = ["Problem", "VARIABLES", "OBJECTIVES", "CONTACT_LAWS", "scenario_drops",
+           "dropped"]
 
 #: design variable -> (unit, what it sets)
 VARIABLES = MappingProxyType({
@@ -38,6 +42,9 @@ VARIABLES = MappingProxyType({
 })
 #: what :func:`decel.design.optimize` minimises
 OBJECTIVES = ("peak", "rattle")
+#: the contact laws the thickness ``"h"`` acts through
+CONTACT_LAWS = ("printed", "elastic")
+_ELASTIC_REACH = 5.0  # the elastic shell's curve is tabulated up to this many h [-]
 _SHELL_KEYS = ("E", "R", "nu")
 
 
@@ -67,6 +74,9 @@ class Problem:
         Simulated time of each drop [s], > 0; default 0.3.
     shell : mapping of str to float or None, optional
         The shell's ``E`` [Pa], ``R`` [m] and ``nu`` [-]; required by the variable ``"h"``.
+    contact_law : str, optional
+        How the thickness ``"h"`` sets the contact (:data:`CONTACT_LAWS`): ``"printed"``
+        (default, the paper's law) or ``"elastic"`` (the elastic shell's curve).
 
     Raises
     ------
@@ -92,6 +102,7 @@ class Problem:
     objective: str = "peak"
     t_end: float = 0.3
     shell: Mapping[str, float] | None = None
+    contact_law: str = "printed"
     _bounds: Mapping[str, tuple[float, float]] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -137,6 +148,10 @@ class Problem:
         elif self.objective == "rattle":
             raise ValueError("g_limit [g]: the 'rattle' objective needs a g limit")
         object.__setattr__(self, "t_end", v.positive("t_end", self.t_end, "s"))
+        v.choice("contact_law", self.contact_law, CONTACT_LAWS)
+        if self.contact_law == "elastic" and "h" not in bounds:
+            raise ValueError("contact_law = 'elastic': sets the contact from the shell's "
+                             "thickness; make 'h' [m] a design variable")
         if "h" in bounds:
             if self.shell is None or set(self.shell) != set(_SHELL_KEYS):
                 raise ValueError(f"shell = {self.shell!r}: the variable 'h' needs the shell's "
@@ -177,7 +192,7 @@ class Problem:
         DropParams
             The designed drop.
         """
-        changes: dict[str, float] = {}
+        changes: dict[str, object] = {}
         for name in self.names:
             x = float(values[name])
             if name == "k":
@@ -186,6 +201,10 @@ class Problem:
                 changes["alpha"] = x
             elif name == "pretension":
                 changes["l0"] = self.base.l1 / x
+            elif name == "h" and self.contact_law == "elastic":
+                changes.update(ground_law="table", h_wall=x, ground_table=elastic_ground_table(
+                    E=self.shell["E"], h=x, R=self.shell["R"], nu=self.shell["nu"],
+                    e_max=_ELASTIC_REACH * x))
             elif name == "h":
                 a, b, c = force_coefficients(E=self.shell["E"], h=x, R=self.shell["R"],
                                              nu=self.shell["nu"])
