@@ -151,3 +151,22 @@ def test_bad_inputs_are_refused_by_name(kwargs, match):
         shell_curve(**args)
     with pytest.raises(ValueError, match="e_max"):
         elastic_ground_table(E=1e9, h=1e-3, R=0.1, nu=NU, e_max=6e-3)
+
+
+def test_the_shell_s_energy_and_period_follow_its_force():
+    """shell_energy is the exact work of shell_force (against a fine trapezoid); at a small
+    amplitude shell_period is the harmonic period of the shell's own (Reissner-like) slope."""
+    from decel.contact.elastic import shell_energy, shell_force, shell_period
+
+    E, h, R = 2e9, 1e-3, 0.1
+    e = np.linspace(0.0, 5.0 * h, 4001)
+    F = shell_force(e, E=E, h=h, R=R, nu=NU)
+    U = shell_energy(e, E=E, h=h, R=R, nu=NU)
+    W = np.concatenate([[0.0], np.cumsum(0.5 * (F[1:] + F[:-1]) * np.diff(e))])
+    assert np.max(np.abs(W - U)) <= 2e-4 * U[-1]  # the trapezoid misses only the jump's bit
+    A = 0.02 * h
+    k = float(shell_force(A, E=E, h=h, R=R, nu=NU)) / A  # the secant slope there [N/m]
+    T = shell_period(A, m=2.0, E=E, h=h, R=R, nu=NU)
+    assert T == pytest.approx(2.0 * math.pi * math.sqrt(2.0 / k), rel=0.02)
+    with pytest.raises(ValueError, match="e \\[m\\]"):
+        shell_force(6.0 * h, E=E, h=h, R=R, nu=NU)

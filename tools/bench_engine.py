@@ -88,8 +88,9 @@ def probe(package_parent: Path, grid: bool) -> dict:
 
 
 def floor(n_steps: int = 200_000) -> tuple[float, float]:
-    """``(floor, engine)``: nanoseconds per step of a hand-written compiled DP5(4) step of
-    the drop's right-hand side, and of the engine (this checkout's), both on one core."""
+    """``(floor, engine, loop)``: nanoseconds per step of a hand-written compiled DP5(4)
+    step of the drop's right-hand side, of the engine (this checkout's, a sweep's drop with
+    everything after the run) and of its segment loop alone, all on one core."""
     import time
 
     import numba
@@ -145,7 +146,24 @@ def floor(n_steps: int = 200_000) -> tuple[float, float]:
     t0 = time.perf_counter()
     sw = decel.sweep(p, over={"k": ks}, t_end=0.3, workers=1)
     t_engine = (time.perf_counter() - t0) / float(np.sum(sw.nsteps))
-    return t_floor * 1e9, t_engine * 1e9
+    # the segment loop alone (decel.solvers.kernel.run_drop), without the work after the
+    # run (forces at the samples, peak refinement, budget, synchronism)
+    from decel.model.layout import MODE_DTYPE, N_COUNT
+    from decel.solvers import kernel
+    from decel.solvers.drop import initial_state
+
+    cap, y0 = 4096, np.array(initial_state(p))
+    bufs = (np.empty(cap), np.empty((cap, N_STATE)), np.empty(cap, dtype=np.int64),
+            np.empty((cap, 2)), np.zeros(cap, dtype=MODE_DTYPE), np.empty(cap),
+            np.empty(cap, dtype=np.int64), np.empty(cap), np.zeros((4, 0)),
+            np.zeros(N_COUNT, dtype=np.int64))
+    args = (par, y0, False, 0.3, 1e-8, atol, math.inf, np.zeros(0), *bufs)
+    kernel.run_drop(*args)
+    t0 = time.perf_counter()
+    for _ in range(200):
+        kernel.run_drop(*args)
+    t_loop = (time.perf_counter() - t0) / (200 * int(bufs[-1][4]))
+    return t_floor * 1e9, t_engine * 1e9, t_loop * 1e9
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -177,10 +195,12 @@ def main(argv: list[str] | None = None) -> int:
             steps = statistics.median(r[f"steps {name}"] for r in runs[label])
             print(f"  {label:6s} {name}: {steps:.0f} steps per drop, "
                   f"{t / (200 * steps) * 1e9:.0f} ns per step (2 cores)")
-    t_floor, t_engine = floor()
+    t_floor, t_engine, t_loop = floor()
     print(f"per-step floor (one core, energy-balance): a hand-written DP5(4) step of the same "
-          f"right-hand side {t_floor:.0f} ns; the engine {t_engine:.0f} ns per step "
-          f"({t_engine / t_floor:.2f}x the floor)")
+          f"right-hand side {t_floor:.0f} ns; the engine's segment loop {t_loop:.0f} ns "
+          f"({t_loop / t_floor:.2f}x the floor), a whole drop of a sweep {t_engine:.0f} ns "
+          f"per step ({t_engine / t_floor:.2f}x, with the forces at the samples, the peak "
+          "refinement, the budget and the synchronism after the run)")
     return 0
 
 

@@ -58,7 +58,8 @@ import scipy.sparse.linalg as spla
 from decel import _validate as v
 
 __all__ = ["ShellCurve", "shell_curve", "inversion_deflection", "reissner_stiffness",
-           "universal_curve", "compute_universal_curve", "elastic_ground_table", "PENALTY",
+           "universal_curve", "compute_universal_curve", "elastic_ground_table", "shell_force",
+           "shell_energy", "shell_period", "PENALTY",
            "UNIVERSAL_R_OVER_H", "STORED_CURVE", "STORED_NU", "STORED_NODES"]
 
 PENALTY = 1.0e4  # the plane's penalty spring at each node, in units of E h^2 / R [-]
@@ -125,8 +126,8 @@ def reissner_stiffness(*, E: float, h: float, R: float, nu: float) -> float:
 
     Examples
     --------
-    >>> round(reissner_stiffness(E=1.0, h=1.0, R=1.0, nu=0.0), 6)   # 4 / sqrt(3)
-    2.309401
+    >>> round(reissner_stiffness(E=1.0, h=1.0, R=100.0, nu=0.0), 6)   # 4 / (100 sqrt(3))
+    0.023094
     """
     E, h, R, nu = _check(E, h, R, nu)
     return 4.0 * E * h * h / (R * math.sqrt(3.0 * (1.0 - nu * nu)))
@@ -610,3 +611,123 @@ def elastic_ground_table(*, E: float, h: float, R: float, nu: float, e_max: floa
                     np.interp(grid, x[~flat], f[~flat]))
     scale = E * h**3 / R
     return tuple((float(g * h), float(max(val, 0.0) * scale)) for g, val in zip(grid, vals))
+
+
+def _branch_arrays(nu: float):
+    x, f, e_c = universal_curve(nu)
+    flat = x <= e_c
+    return x[flat], f[flat], x[~flat], f[~flat], e_c
+
+
+def shell_force(e, *, E: float, h: float, R: float, nu: float):
+    """The elastic shell's force [N] at deflection ``e`` [m] on its branch of least energy
+    (:func:`universal_curve`, scaled by ``E h^3 / R``; linear between its points).
+
+    Parameters
+    ----------
+    e : float or array_like
+        Deflection [m], in [0, 5 h].
+    E : float
+        Young's modulus [Pa].
+    h : float
+        Thickness [m].
+    R : float
+        Radius [m].
+    nu : float
+        Poisson ratio [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        The force [N], of the shape of ``e``.
+
+    Examples
+    --------
+    >>> F = shell_force(8e-3, E=4.75e7, h=4.78e-3, R=0.12, nu=0.35)   # the paper's shell
+    >>> bool(170.0 < float(F) < 215.0)
+    True
+    """
+    E, h, R, nu = _check(E, h, R, nu)
+    x = np.asarray(e, dtype=float) / h
+    if np.any(~np.isfinite(x)) or np.any(x < 0.0) or np.any(x > 5.0 + 1e-9):
+        raise ValueError(f"e [m]: must be in [0, 5 h = {5.0 * h:.6g} m]")
+    xf, ff, xi, fi, e_c = _branch_arrays(nu)
+    return np.where(x <= e_c, np.interp(x, xf, ff), np.interp(x, xi, fi)) * E * h**3 / R
+
+
+def shell_energy(e, *, E: float, h: float, R: float, nu: float):
+    """The work [J] of :func:`shell_force` from 0 to ``e`` (exact for its piecewise-linear
+    force; the energy jumps by nothing at ``e_c`` only where the branches' energies are
+    equal, which the jump of the force approximates).
+
+    Parameters
+    ----------
+    e : float or array_like
+        Deflection [m], in [0, 5 h].
+    E, h, R, nu : float
+        As :func:`shell_force` [Pa, m, m, -].
+
+    Returns
+    -------
+    numpy.ndarray
+        The energy [J], of the shape of ``e``.
+    """
+    E, h, R, nu = _check(E, h, R, nu)
+    x = np.asarray(e, dtype=float) / h
+    if np.any(~np.isfinite(x)) or np.any(x < 0.0) or np.any(x > 5.0 + 1e-9):
+        raise ValueError(f"e [m]: must be in [0, 5 h = {5.0 * h:.6g} m]")
+    xf, ff, xi, fi, e_c = _branch_arrays(nu)
+    nodes = np.concatenate([xf, [e_c], xi])
+    vals = np.concatenate([ff, [np.interp(e_c, xf, ff)], fi])
+    order = np.argsort(nodes, kind="mergesort")
+    nodes, vals = nodes[order], vals[order]
+    # the force's work on each interval, then the part of the last interval
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (vals[1:] + vals[:-1]) * np.diff(nodes))])
+    F = np.where(x <= e_c, np.interp(x, xf, ff), np.interp(x, xi, fi))
+    i = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
+    start = np.where(x <= e_c, np.interp(nodes[i], xf, ff), vals[i])
+    out = work[i] + 0.5 * (start + F) * (x - nodes[i])
+    return out * E * h**3 * h / R
+
+
+def shell_period(amplitude: float, *, m: float, E: float, h: float, R: float,
+                 nu: float) -> float:
+    """Period [s] of a mass ``m`` oscillating on the elastic shell's force, released from
+    rest at deflection ``amplitude`` (the symmetric oscillator ``m x'' = -sign(x) F(|x|)``
+    of :func:`decel.exact.period`, with the shell's force instead of the printed law).
+
+    ``T = 4 int_0^A dx / sqrt(2 (U(A) - U(x)) / m)``, by Gauss-Legendre quadrature after
+    ``x = A (1 - s^2)`` (which removes the turning point's inverse square root).
+
+    Parameters
+    ----------
+    amplitude : float
+        Release deflection ``A`` [m], in (0, 5 h].
+    m : float
+        Mass [kg], > 0.
+    E, h, R, nu : float
+        As :func:`shell_force` [Pa, m, m, -].
+
+    Returns
+    -------
+    float
+        The period [s].
+
+    Examples
+    --------
+    >>> import math
+    >>> k = reissner_stiffness(E=1e9, h=1e-3, R=0.2, nu=0.35)
+    >>> T = shell_period(2e-5, m=1.0, E=1e9, h=1e-3, R=0.2, nu=0.35)
+    >>> bool(1.0 < T / (2 * math.pi * math.sqrt(1.0 / k)) < 1.03)   # linear, a bit softer
+    True
+    """
+    m = v.positive("m", m, "kg")
+    A = v.positive("amplitude", amplitude, "m")
+    s, w = np.polynomial.legendre.leggauss(200)
+    s = 0.5 * (s + 1.0)
+    w = 0.5 * w
+    x = A * (1.0 - s * s)
+    gap = (shell_energy(A, E=E, h=h, R=R, nu=nu)
+           - shell_energy(x, E=E, h=h, R=R, nu=nu))
+    integrand = 2.0 * A * s / np.sqrt(2.0 * np.maximum(gap, 1e-300) / m)
+    return float(4.0 * np.sum(w * integrand))

@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 
 from decel import _validate as v
 from decel import contact, exact
+from decel.contact import elastic
 from decel.figures import style as st
 from decel.figures.style import figure, label
 
@@ -24,6 +25,7 @@ __all__ = [
     "plot_pingpong",
     "plot_period_amplitude",
     "plot_modulus_estimates",
+    "plot_elastic_shell",
 ]
 
 MM = 1e3  # metres -> millimetres [mm/m]
@@ -370,4 +372,72 @@ def plot_modulus_estimates(estimates: Mapping[str, float], *, printed: float,
     ax.set_ylim(-0.7, len(names) - 0.3)
     label(ax, "Young's modulus $E$", "", xunit="Pa")
     st.legend(ax, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig
+
+
+def plot_elastic_shell(nu: float, *, e_max: float = 5.0) -> Figure:
+    """The printed contact law against the elastic shell, on the thin-shell axes.
+
+    Left: ``f = F R / (E h^3)`` against ``e / h``: the elastic shell's branch of least energy
+    (:func:`decel.contact.elastic.universal_curve`: flattened up to its inversion ``e_c``,
+    inverted beyond), the printed law (:func:`decel.contact.force` with the coefficients of
+    a unit shell, E = h = R = 1) with its own ``e_c``, and Reissner's linear law
+    (:func:`decel.contact.elastic.reissner_stiffness`). Right: the shell's force over the
+    law's, on logarithmic axes.
+
+    Parameters
+    ----------
+    nu : float
+        Poisson ratio [-], in (-1, 0.5).
+    e_max : float, optional
+        Largest ``e / h`` plotted [-], in (0, 5]; default 5.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels against ``e / h`` [-]: ``f`` [-] (left), the ratio [-] (right).
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> fig = plot_elastic_shell(0.35)
+    >>> len(fig.axes)
+    2
+    >>> plt.close(fig)
+    """
+    nu = v.in_range("nu", nu, -1.0, 0.5, "-")
+    e_max = v.in_range("e_max", e_max, 0.0, 5.0 + 1e-12, "-")
+    x, f, e_c = elastic.universal_curve(nu)
+    a, b, c = contact.force_coefficients(E=1.0, h=1.0, R=1.0, nu=nu)
+    e_c_law = contact.critical_ratio(nu)
+    e = np.linspace(1e-3, e_max, _N_CURVE)
+    law = contact.force(e, a=a, b=b, c=c, e_c=e_c_law)
+    shell = np.where(e <= e_c, np.interp(e, x[x <= e_c], f[x <= e_c]),
+                     np.interp(e, x[x > e_c], f[x > e_c]))
+    k_R = elastic.reissner_stiffness(E=1.0, h=1.0, R=elastic.UNIVERSAL_R_OVER_H, nu=nu)
+    k_R *= elastic.UNIVERSAL_R_OVER_H  # in units of E h^2 / R: 4 / sqrt(3 (1 - nu^2))
+    fig, (ax1, ax2) = figure(1, 2, height=3.6)
+    lo, hi = e <= e_c, e > e_c
+    ax1.plot(e[lo], shell[lo], color="k", lw=2.0, label="shell, flattened")
+    ax1.plot(e[hi], shell[hi], color="k", lw=2.0, ls="--", label="shell, inverted")
+    reach = e <= 1.6
+    ax1.plot(e[reach], k_R * e[reach], color="0.5", lw=1.0, ls=":",
+             label="Reissner")
+    ax1.plot(e, law, color=_SUB, lw=1.5, label="printed law")
+    for ax in (ax1, ax2):
+        ax.axvline(e_c, color="k", lw=0.6, ls="--")
+        ax.axvline(e_c_law, color=_SUB, lw=0.6, ls="--")
+    top = 1.45 * float(shell.max())
+    ax1.set_xlim(0.0, e_max)
+    ax1.set_ylim(0.0, top)
+    ax1.text(e_c, 0.63 * top, f" shell $e_c$ = {e_c:.2f} h", fontsize=st.MIN_FONTSIZE)
+    ax1.text(e_c_law, 0.08 * top, f" law $e_c$\n = {e_c_law:.2f} h", color=_SUB,
+             fontsize=st.MIN_FONTSIZE)
+    st.legend(ax1, loc="upper left")
+    ratio = shell / law
+    ax2.semilogx(e, ratio, color="k", lw=1.5)
+    ax2.set_xlim(0.05, e_max)
+    ax2.set_ylim(0.0, 1.15 * float(ratio[e >= 0.05].max()))
+    label(ax1, "deflection $e/h$", "force $F R / (E h^3)$")
+    label(ax2, "deflection $e/h$", "shell force / printed law")
     return fig

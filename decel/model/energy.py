@@ -34,7 +34,7 @@ from decel.model.equations import _variant
 from decel.model.layout import (
     GROUND_TABLE,
     N_STATE,
-    PARAM_DTYPE,
+    PARAM_DTYPES,
     State,
     param_record,
 )
@@ -275,8 +275,9 @@ def _shell_column(Z, pars, out):
 def _records(p) -> np.ndarray:
     """One parameter record (a DropParams) or one per column (a record array)."""
     if isinstance(p, DropParams):
-        return np.array([param_record(p)], dtype=PARAM_DTYPE).view(np.recarray)
-    if isinstance(p, np.ndarray) and p.dtype == PARAM_DTYPE:
+        rec = param_record(p)
+        return np.array([rec], dtype=rec.dtype).view(np.recarray)
+    if isinstance(p, np.ndarray) and p.dtype in PARAM_DTYPES:
         return p.reshape(-1).view(np.recarray)
     raise ValueError(f"p = {type(p).__name__}: must be a DropParams or an array of parameter "
                      "records (decel.model.layout.PARAM_DTYPE)")

@@ -25,7 +25,8 @@ import numpy as np
 
 from decel.model.params import GROUND_LAWS, TABLE_POINTS, UNITS, WALL_LAWS, DropParams
 
-__all__ = ["State", "N_STATE", "Mode", "MODE_DTYPE", "PARAM_DTYPE", "NUMERIC_FIELDS",
+__all__ = ["State", "N_STATE", "Mode", "MODE_DTYPE", "PARAM_DTYPE", "PARAM_DTYPE_SMALL",
+           "PARAM_DTYPES", "param_dtype", "NUMERIC_FIELDS",
            "param_record", "param_records", "GROUND_LAWS", "WALL_LAWS", "GROUND_SHELL",
            "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "TABLE_POINTS", "Out", "N_OUT", "Series",
            "N_SERIES", "Count", "N_COUNT"]
@@ -121,18 +122,39 @@ WALL_HUNT_CROSSLEY = WALL_LAWS.index("hunt-crossley")  # k_wall d + c_wall d d' 
 NUMERIC_FIELDS: tuple[str, ...] = tuple(name for name in DropParams.__dataclass_fields__
                                         if name in UNITS)
 
-#: the parameter record of one drop: the numeric fields [SI], then what the engine derives
-#: once (the payload flag, the rattle space, the contact laws and the ground's table)
-PARAM_DTYPE = np.dtype(
-    [(name, "f8") for name in NUMERIC_FIELDS]
-    + [("payload", "?"),  # the container carries a payload [-]
-       ("clearance", "f8"),  # rattle space L0 - h_wall - payload_height / 2 [m]
-       ("ground_law", "i8"),  # index in GROUND_LAWS [-]
-       ("wall_law", "i8"),  # index in WALL_LAWS [-]
-       ("table_n", "i8"),  # points of the ground's table [-]
-       ("table_e", "f8", (TABLE_POINTS,)),  # deflections of the table [m]
-       ("table_F", "f8", (TABLE_POINTS,)),  # elastic force at them [N]
-       ("table_U", "f8", (TABLE_POINTS,))])  # elastic energy at them [J] (exact integral)
+def param_dtype(points: int) -> np.dtype:
+    """The parameter record of drops whose ground tables hold up to ``points`` points: the
+    numeric fields [SI], then what the engine derives once (the payload flag, the rattle
+    space, the contact laws and the ground's table).
+
+    Parameters
+    ----------
+    points : int
+        Room for the table's points [-], >= 2.
+
+    Returns
+    -------
+    numpy.dtype
+        The structured dtype.
+    """
+    return np.dtype(
+        [(name, "f8") for name in NUMERIC_FIELDS]
+        + [("payload", "?"),  # the container carries a payload [-]
+           ("clearance", "f8"),  # rattle space L0 - h_wall - payload_height / 2 [m]
+           ("ground_law", "i8"),  # index in GROUND_LAWS [-]
+           ("wall_law", "i8"),  # index in WALL_LAWS [-]
+           ("table_n", "i8"),  # points of the ground's table [-]
+           ("table_e", "f8", (points,)),  # deflections of the table [m]
+           ("table_F", "f8", (points,)),  # elastic force at them [N]
+           ("table_U", "f8", (points,))])  # elastic energy at them [J] (exact integral)
+
+
+#: the record with room for a full table (TABLE_POINTS), for drops on a tabulated ground
+PARAM_DTYPE = param_dtype(TABLE_POINTS)
+#: the record of drops without a table (two unused points): a fifth of the size, so that a
+#: 100,000-drop sweep moves 33 MB, not 180 MB (numba compiles the engine once for each)
+PARAM_DTYPE_SMALL = param_dtype(2)
+PARAM_DTYPES = (PARAM_DTYPE_SMALL, PARAM_DTYPE)
 
 
 def _fill(rec, p: DropParams) -> None:
@@ -165,9 +187,12 @@ def param_records(ps) -> np.recarray:
     Returns
     -------
     numpy.recarray
-        Shape ``(len(ps),)``, dtype :data:`PARAM_DTYPE` [SI units of each field].
+        Shape ``(len(ps),)``, dtype :data:`PARAM_DTYPE` when a drop has a ground table,
+        else :data:`PARAM_DTYPE_SMALL` [SI units of each field].
     """
-    out = np.zeros(len(ps), dtype=PARAM_DTYPE).view(np.recarray)
+    tabulated = any(p.ground_law == "table" for p in ps)
+    out = np.zeros(len(ps), dtype=PARAM_DTYPE if tabulated else PARAM_DTYPE_SMALL)
+    out = out.view(np.recarray)
     for i, p in enumerate(ps):
         _fill(out[i], p)
     return out
@@ -185,7 +210,8 @@ def param_record(p: DropParams) -> np.record:
     Returns
     -------
     numpy.record
-        Dtype :data:`PARAM_DTYPE`; ``rec.k``, ``rec.clearance``, ... [SI units].
+        Dtype :data:`PARAM_DTYPE` or :data:`PARAM_DTYPE_SMALL` (without a ground table);
+        ``rec.k``, ``rec.clearance``, ... [SI units].
 
     Examples
     --------

@@ -427,9 +427,10 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         yend = np.concatenate([p[1] for p in parts])
         ser = np.concatenate([p[2] for p in parts])
     codes = out[:, Out.status].astype(int)
-    status = np.array(["success" if c == Status.success else
-                       f"t = {tf:.9g} s: {Status(c).message}"
-                       for c, tf in zip(codes, out[:, Out.t_fail])], dtype=object).reshape(shape)
+    status = np.full(codes.size, "success", dtype=object)
+    for i in np.flatnonzero(codes != Status.success):  # the failures' messages
+        status[i] = f"t = {out[i, Out.t_fail]:.9g} s: {Status(int(codes[i])).message}"
+    status = status.reshape(shape)
 
     def lane(col):
         x = out[:, col].copy()

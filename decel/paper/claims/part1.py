@@ -22,6 +22,7 @@ from decel.contact import (
     friction_work,
     impact_time,
 )
+from decel.contact.elastic import shell_force, shell_period, universal_curve
 from decel.exact import period
 from decel.model.params import DropParams
 from decel.paper.claims.concrete import fitted as concrete_fitted
@@ -143,7 +144,7 @@ def _container_claims() -> list[Claim]:
               unit="mm", where='text of Fig. "pingpongmodel"',
               compute=lambda: 1e3 * e_c, rtol=0.005, change="h = 5.0 mm instead of 4.78 mm",
               compute_changed=lambda: 1e3 * critical_deflection(h=5.0e-3, nu=S["nu"]),
-              chapter="contact"),
+              chapter="contact", cell="printed law"),
         Claim(id="crossover", quantity="deflection where b e^2 overtakes a sqrt(e) in F_I",
               printed=5.0, unit="mm", where='text of Fig. "pingpongmodel" ("~ 0.005 m")',
               compute=lambda: 1e3 * crossover_deflection(a=a, b=b), rtol=0.1,
@@ -155,11 +156,30 @@ def _container_claims() -> list[Claim]:
         Claim(id="force-8mm", quantity="contact force at e = 8 mm", printed=465.0, unit="N",
               where='text of Fig. "pingpongmodel"',
               compute=lambda: float(force(_E_FORCE, a=a, b=b, c=c, e_c=e_c)), rtol=0.05,
-              chapter="contact"),
+              chapter="contact", cell="printed law"),
         Claim(id="period-8mm", quantity="oscillation period of the 4 kg container at 8 mm",
               printed=33.2, unit="ms", where='text of Fig. "pingpongmodel"',
               compute=lambda: 1e3 * period(_E_FORCE, a=a, b=b, c=c, e_c=e_c, m=_M_PINGPONG),
-              rtol=0.01, chapter="contact"),
+              rtol=0.01, chapter="contact", cell="printed law"),
+        Claim(id="force-8mm-shell", statement="force-8mm", cell="elastic shell",
+              quantity="contact force at e = 8 mm of an elastic shell of the printed "
+              "material and geometry (decel.contact.elastic, thin-shell curve)", printed=465.0,
+              unit="N", where='text of Fig. "pingpongmodel"',
+              compute=lambda: float(shell_force(_E_FORCE, E=S["E"], h=S["h"], R=S["R"],
+                                                nu=S["nu"])), rtol=0.05, chapter="contact"),
+        Claim(id="e-c-shell", statement="e-c", cell="elastic shell",
+              quantity="inversion deflection e_c of an elastic shell of the printed wall "
+              "(equal energies of its flattened and inverted branches, thin-shell limit)",
+              printed=17.6, unit="mm", where='text of Fig. "pingpongmodel"',
+              compute=lambda: 1e3 * universal_curve(S["nu"])[2] * S["h"], rtol=0.005,
+              chapter="contact"),
+        Claim(id="period-8mm-shell", statement="period-8mm", cell="elastic shell",
+              quantity="oscillation period of the 4 kg container at 8 mm on an elastic shell "
+              "of the printed material", printed=33.2, unit="ms",
+              where='text of Fig. "pingpongmodel"',
+              compute=lambda: 1e3 * shell_period(_E_FORCE, m=_M_PINGPONG, E=S["E"], h=S["h"],
+                                                 R=S["R"], nu=S["nu"]), rtol=0.01,
+              chapter="contact"),
         Claim(id="period-8mm-mode45", quantity="33.2 ms 'is exactly the 4th-5th mode': period "
               "of the 5th flexural mode of the printed table", printed=33.2, unit="ms",
               where='text of Fig. "pingpongmodel"',
