@@ -127,3 +127,63 @@ def test_each_wall_segment_carries_its_strike_speed():
         after = [s for s in r.segments if s.t0 == ev.t and s.mode.wall != 0]
         assert after and all(s.mode.strike == ev.speed for s in after)
         assert ev.speed > 0.0
+
+
+@pytest.mark.parametrize("restitution", [0.2, 0.35, 0.5, 0.65, 0.8, 0.9])
+@pytest.mark.parametrize("speed", [0.5, 2.0, 8.0])
+def test_a_free_strike_returns_the_requested_restitution(restitution, speed):
+    """The "restitution" wall law as the engine evaluates it (decel.model.wall_force, the
+    face of the compiled wall_at), integrated apart (scipy, the payload against the top
+    wall of a held container): the rebound speed over the impact speed is the requested
+    coefficient within 2 %, at every speed (the damping is set per strike)."""
+    from scipy.integrate import solve_ivp
+
+    from decel.model.equations import Mode, wall_force
+
+    p = BASE.replace(wall_law="restitution", wall_restitution=restitution, k_wall=2.0e5)
+    mode = Mode(False, 1, 1, 1, True, 1, speed)  # in flight, against the top wall
+    c = p.clearance
+
+    def rhs(t, s):
+        force = wall_force([1.0, 0.0, c + s[0], s[1]], p, mode)[0]
+        return [s[1], force / p.m]
+
+    def out(t, s):
+        return s[0]
+
+    out.terminal, out.direction = True, -1.0
+    sol = solve_ivp(rhs, (0.0, 1.0), [0.0, speed], events=out, rtol=1e-10, atol=1e-14,
+                    max_step=1e-5)
+    assert sol.t_events[0].size == 1
+    e = -sol.y_events[0][0][1] / speed
+    assert e == pytest.approx(restitution, rel=0.02)
+
+
+def test_the_restitution_law_against_its_published_limit():
+    """Near e = 1 the damping factor is Lankarani and Nikravesh's 3 (1 - e^2) / 4 (the first
+    order of the energy loss, the same for a linear spring); at low e it is far larger."""
+    from decel.contact.wall import damping_factor, lankarani_nikravesh
+
+    assert damping_factor(0.99) == pytest.approx(lankarani_nikravesh(0.99), rel=0.02)
+    assert damping_factor(0.2) > 5.0 * lankarani_nikravesh(0.2)
+    assert damping_factor(1.0) == 0.0
+    with pytest.raises(ValueError, match="wall_restitution"):
+        BASE.replace(wall_law="restitution", wall_restitution=0.01)
+
+
+def test_a_drop_on_the_restitution_wall_closes_its_budget():
+    p = BASE.replace(wall_law="restitution", wall_restitution=0.3)
+    r = decel.simulate(p, t_end=0.3)
+    assert any(ev.kind == "wall" for ev in r.events)
+    assert np.max(np.abs(r.energy["residual"])) <= 1e-6 * r.energy["total"][0]
+    assert r.energy["wall_damping"][-1] > 0.0
+
+
+def test_a_sweep_over_the_restitution_reproduces_single_drops():
+    p = BASE.replace(wall_law="restitution")
+    es = [0.2, 0.5, 0.8]
+    s = decel.sweep(p, over={"wall_restitution": es}, t_end=0.3, workers=1)
+    for i, e in enumerate(es):
+        r = decel.simulate(p.replace(wall_restitution=e), t_end=0.3)
+        assert s.peak_payload_acceleration[i] == pytest.approx(r.peak_payload_acceleration,
+                                                               rel=1e-9)

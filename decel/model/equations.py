@@ -76,7 +76,14 @@ import numpy as np
 from decel import _validate as v
 from decel._jit import jit
 from decel.constants import VARIANTS
-from decel.model.layout import GROUND_TABLE, N_STATE, Mode, State, param_record
+from decel.model.layout import (
+    GROUND_TABLE,
+    N_STATE,
+    WALL_RESTITUTION,
+    Mode,
+    State,
+    param_record,
+)
 from decel.model.params import DropParams
 
 __all__ = ["Mode", "Forces", "VARIANTS", "N_STATE", "forces", "rhs", "contact_elastic",
@@ -257,10 +264,13 @@ def wall_at(y, par, mode):
     if mode.wall == 0 or not par.payload:
         return 0.0, 0.0, False
     db, db_dot, dt, dt_dot = penetration_at(y, par, mode.contact)
+    c = par.c_wall  # Hunt and Crossley's damping [N s/m^2]
+    if par.wall_law == WALL_RESTITUTION:  # set by the strike's impact speed
+        c = par.wall_chi * par.k_wall / mode.strike if mode.strike > 0.0 else 0.0
     if mode.wall < 0:
-        damp = par.c_wall * db * db_dot
+        damp = c * db * db_dot
         return par.k_wall * db + damp, damp, mode.contact
-    damp = par.c_wall * dt * dt_dot
+    damp = c * dt * dt_dot
     return -(par.k_wall * dt + damp), damp, False
 
 

@@ -23,13 +23,14 @@ from typing import NamedTuple
 
 import numpy as np
 
+from decel.contact.wall import damping_factor
 from decel.model.params import GROUND_LAWS, TABLE_POINTS, UNITS, WALL_LAWS, DropParams
 
 __all__ = ["State", "N_STATE", "Mode", "MODE_DTYPE", "PARAM_DTYPE", "PARAM_DTYPE_SMALL",
            "PARAM_DTYPES", "param_dtype", "NUMERIC_FIELDS",
            "param_record", "param_records", "GROUND_LAWS", "WALL_LAWS", "GROUND_SHELL",
-           "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "TABLE_POINTS", "Out", "N_OUT", "Series",
-           "N_SERIES", "Count", "N_COUNT"]
+           "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "WALL_RESTITUTION", "TABLE_POINTS", "Out",
+           "N_OUT", "Series", "N_SERIES", "Count", "N_COUNT"]
 
 
 class State(IntEnum):
@@ -117,6 +118,7 @@ MODE_DTYPE = np.dtype([("contact", "?"), ("phase", "i8"), ("sZ", "i8"), ("sz", "
 GROUND_SHELL = GROUND_LAWS.index("shell")  # the paper's shell energies (a, K, b, c, e_c) [-]
 GROUND_TABLE = GROUND_LAWS.index("table")  # a tabulated force curve (ground_table) [-]
 WALL_HUNT_CROSSLEY = WALL_LAWS.index("hunt-crossley")  # k_wall d + c_wall d d' [-]
+WALL_RESTITUTION = WALL_LAWS.index("restitution")  # k_wall d (1 + chi d' / v_in) [-]
 
 #: the numeric fields of DropParams (in declaration order), each a float64 of the record
 NUMERIC_FIELDS: tuple[str, ...] = tuple(name for name in DropParams.__dataclass_fields__
@@ -143,6 +145,7 @@ def param_dtype(points: int) -> np.dtype:
            ("clearance", "f8"),  # rattle space L0 - h_wall - payload_height / 2 [m]
            ("ground_law", "i8"),  # index in GROUND_LAWS [-]
            ("wall_law", "i8"),  # index in WALL_LAWS [-]
+           ("wall_chi", "f8"),  # damping factor of the "restitution" wall law [-]
            ("table_n", "i8"),  # points of the ground's table [-]
            ("table_e", "f8", (points,)),  # deflections of the table [m]
            ("table_F", "f8", (points,)),  # elastic force at them [N]
@@ -164,6 +167,7 @@ def _fill(rec, p: DropParams) -> None:
     rec["clearance"] = p.clearance
     rec["ground_law"] = GROUND_LAWS.index(p.ground_law)
     rec["wall_law"] = WALL_LAWS.index(p.wall_law)
+    rec["wall_chi"] = damping_factor(p.wall_restitution) if p.wall_law == "restitution" else 0.0
     n = len(p.ground_table)
     rec["table_n"] = n
     if n:

@@ -45,14 +45,17 @@ UNITS = {
     "payload_height": "m",
     "k_wall": "N/m",
     "c_wall": "N s/m^2",
+    "wall_restitution": "-",
 }
 
 _PAYLOAD_STARTS = ("equilibrium", "unloaded")
 #: the ground's contact laws: the paper's shell energies (``a``, ``K``, ``b``, ``c``, ``e_c``)
 #: or a tabulated elastic force curve (``ground_table``)
 GROUND_LAWS = ("shell", "table")
-#: the payload-wall contact laws: Hunt and Crossley's ``k_wall d + c_wall d d'``
-WALL_LAWS = ("hunt-crossley",)
+#: the payload-wall contact laws: Hunt and Crossley's ``k_wall d + c_wall d d'`` with the
+#: book's constant ``c_wall``, or the same form with the damping set per strike from a
+#: coefficient of restitution (:mod:`decel.contact.wall`)
+WALL_LAWS = ("hunt-crossley", "restitution")
 TABLE_POINTS = 64  # most points of a tabulated ground force curve [-]
 _H_DEFAULT = 2.0  # drop height behind the default impact speed [m]
 
@@ -178,7 +181,15 @@ class DropParams:
         ``TABLE_POINTS`` (64) points; linear between points and beyond the last (its last
         slope); its energy is the exact integral. Empty for the shell law.
     wall_law : str
-        The payload-wall contact law [-]: ``"hunt-crossley"`` (``k_wall``, ``c_wall``).
+        The payload-wall contact law [-]: ``"hunt-crossley"`` (default: ``k_wall``,
+        ``c_wall``, the book's law, whose restitution falls with the impact speed) or
+        ``"restitution"``: ``k_wall d (1 + chi d' / v_in)`` with ``v_in`` the strike's
+        impact speed and ``chi`` set by :func:`decel.contact.wall.damping_factor` so that
+        every strike returns ``wall_restitution``, whatever its speed (``c_wall`` unread).
+    wall_restitution : float
+        Coefficient of restitution of a payload-wall strike for ``wall_law="restitution"``
+        [-], in [0.05, 1]; default 0.5 (a box of electronics on an acrylic shell is nearer
+        0.2-0.6, foam liners about 0.45-0.77).
 
     Examples
     --------
@@ -221,6 +232,7 @@ class DropParams:
     ground_law: str = "shell"
     ground_table: tuple = ()
     wall_law: str = "hunt-crossley"
+    wall_restitution: float = 0.5
 
     @property
     def clearance(self) -> float:
@@ -244,6 +256,7 @@ class DropParams:
             raise ValueError(f"e_c [m] = {self.e_c!r}: must be > 0 (or inf for no phase II)")
         v.choice("ground_law", self.ground_law, GROUND_LAWS)
         v.choice("wall_law", self.wall_law, WALL_LAWS)
+        v.in_range("wall_restitution", self.wall_restitution, 0.05 - 1e-12, 1.0 + 1e-12, "-")
         self._check_table()
         if self.ground_law == "shell" and self.a == 0.0 and self.b == 0.0 and self.K == 0.0:
             raise ValueError("a, b, K: at least one contact stiffness must be > 0")

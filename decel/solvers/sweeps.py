@@ -22,6 +22,7 @@ import numba
 import numpy as np
 
 from decel import _validate as v
+from decel.contact.wall import damping_factor
 from decel.model.energy import DISSIPATION_KEYS, budget
 from decel.model.equations import N_STATE, VARIANTS
 from decel.model.layout import Out, Series, State, param_record, param_records
@@ -198,12 +199,16 @@ class GridPoints(Sequence):
 
     def param_rows(self) -> np.recarray:
         """The parameter records of every point (:func:`decel.model.layout.param_record`),
-        the swept fields set and the derived ones (the rattle space) computed again."""
+        the swept fields set and the derived ones (the rattle space, the restitution wall's
+        damping factor) computed again."""
         rows = np.repeat(np.array([param_record(self.base)]), len(self)).view(np.recarray)
         mesh = np.meshgrid(*self.axes.values(), indexing="ij")
         for name, values in zip(self.axes, mesh):
             rows[name] = values.ravel()
         rows.clearance = rows.L0 - rows.h_wall - 0.5 * rows.payload_height
+        if "wall_restitution" in self.axes and self.base.wall_law == "restitution":
+            chi = {e: damping_factor(e) for e in np.unique(rows.wall_restitution).tolist()}
+            rows.wall_chi = [chi[e] for e in rows.wall_restitution.tolist()]
         return rows
 
 

@@ -1,0 +1,128 @@
+"""The payload-wall contact from a measurable coefficient of restitution.
+
+The wall law ``"restitution"`` of :class:`decel.model.params.DropParams` is Hunt and
+Crossley's form with a linear spring,
+
+``F = k d (1 + chi d' / v_in)``,
+
+where ``d`` [m] is the penetration, ``k`` [N/m] the contact stiffness (``k_wall``) and
+``v_in`` [m/s] the impact speed of the current strike (the engine keeps it as
+``Mode.strike``). Lankarani and Nikravesh (1990, J. Mech. Des. 112, 369) derived
+``chi = 3 (1 - e^2) / 4`` for the Hertz exponent 3/2 and restitution ``e`` near 1; it drifts
+at low ``e`` (Flores et al. 2011, Mech. Mach. Theory 46, 1359) and is not the value for a
+linear spring. Scaling ``d = v_in sqrt(m / k) x`` and ``t = sqrt(m / k) tau`` turns a free
+strike into ``x'' = -x (1 + chi x')`` with ``x(0) = 0``, ``x'(0) = 1``: its restitution
+``-x'(end)`` depends on ``chi`` alone, whatever the mass, the stiffness and the speed.
+:func:`damping_factor` solves that one equation for the ``chi`` of a requested ``e`` (so the
+law returns ``e`` at every speed, exactly as the engine integrates it), and
+:func:`lankarani_nikravesh` gives the published estimate beside it.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
+
+from decel import _validate as v
+
+__all__ = ["damping_factor", "free_strike_restitution", "lankarani_nikravesh",
+           "RESTITUTION_RANGE"]
+
+#: the restitutions the law is set up for [-] (below 0.05 the damping grows without bound)
+RESTITUTION_RANGE = (0.05, 1.0)
+_CHI_MAX = 200.0  # largest damping factor searched [-]
+
+
+def free_strike_restitution(chi: float) -> float:
+    """Restitution [-] of a free strike on ``F = k d (1 + chi d' / v_in)``.
+
+    Parameters
+    ----------
+    chi : float
+        Damping factor [-], >= 0.
+
+    Returns
+    -------
+    float
+        ``-x'`` when the penetration returns to zero, for ``x'' = -x (1 + chi x')``,
+        ``x(0) = 0``, ``x'(0) = 1`` [-] (0 if the wall holds the payload).
+
+    Examples
+    --------
+    >>> free_strike_restitution(0.0)      # no damping: elastic
+    1.0
+    """
+    chi = v.nonnegative("chi", chi, "-")
+    if chi == 0.0:
+        return 1.0
+
+    def rhs(t, y):
+        return [y[1], -y[0] * (1.0 + chi * y[1])]
+
+    def back(t, y):
+        return y[0]
+
+    back.terminal, back.direction = True, -1.0
+    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], events=back, rtol=1e-11, atol=1e-13,
+                    first_step=1e-6, max_step=0.05)
+    if sol.t_events[0].size == 0:
+        return 0.0  # the wall kept the payload (no rebound within 50 time units)
+    return float(-sol.y_events[0][0][1])
+
+
+@lru_cache(maxsize=4096)
+def damping_factor(restitution: float) -> float:
+    """The damping factor ``chi`` [-] of the ``"restitution"`` wall law for ``restitution``.
+
+    Parameters
+    ----------
+    restitution : float
+        Coefficient of restitution ``e`` [-], in [0.05, 1].
+
+    Returns
+    -------
+    float
+        ``chi`` with :func:`free_strike_restitution` ``(chi) = e`` (to 1e-10) [-].
+
+    Raises
+    ------
+    ValueError
+        For a restitution outside [0.05, 1].
+
+    Examples
+    --------
+    >>> chi = damping_factor(0.5)
+    >>> round(free_strike_restitution(chi), 8)
+    0.5
+    """
+    e = v.in_range("restitution", restitution, RESTITUTION_RANGE[0] - 1e-12,
+                   RESTITUTION_RANGE[1] + 1e-12, "-")
+    if e >= 1.0:
+        return 0.0
+    return brentq(lambda c: free_strike_restitution(c) - e, 0.0, _CHI_MAX, xtol=1e-12,
+                  rtol=1e-12)
+
+
+def lankarani_nikravesh(restitution: float) -> float:
+    """Lankarani and Nikravesh's damping factor ``3 (1 - e^2) / 4`` [-] (Hertz exponent 3/2,
+    ``e`` near 1), for comparison with :func:`damping_factor`.
+
+    Parameters
+    ----------
+    restitution : float
+        Coefficient of restitution ``e`` [-], in (0, 1].
+
+    Returns
+    -------
+    float
+        ``chi`` [-].
+
+    Examples
+    --------
+    >>> lankarani_nikravesh(0.5)
+    0.5625
+    """
+    e = v.in_range("restitution", restitution, 0.0, 1.0 + 1e-12, "-")
+    return 0.75 * (1.0 - e * e)
