@@ -170,3 +170,20 @@ def test_the_shell_s_energy_and_period_follow_its_force():
     assert T == pytest.approx(2.0 * math.pi * math.sqrt(2.0 / k), rel=0.02)
     with pytest.raises(ValueError, match="e \\[m\\]"):
         shell_force(6.0 * h, E=E, h=h, R=R, nu=NU)
+
+
+def test_the_shell_model_agrees_with_calculix():
+    """The stored CalculiX result (tools/calculix_shell.py: CAX8 axisymmetric solid elements,
+    two through the thickness, node-to-surface penalty contact, NLGEOM; R / h = 50) against
+    the shell model on the flattened branch: within 2 % from 0.25 h to 2 h (1 % measured),
+    5 % at 0.1 h, where the solid's own compliance under the contact point shows."""
+    from decel.contact.elastic import CALCULIX_CURVE
+
+    data = np.loadtxt(CALCULIX_CURVE, delimiter=",", comments="#")
+    e_h, f_ccx = data[:, 0], data[:, 1]
+    probe = np.array([0.1, 0.25, 0.5, 1.0, 1.5, 2.0])
+    c = shell_curve(E=1.0, h=1.0, R=50.0, nu=NU, e=probe, nodes=400)
+    f_model = c.force * 50.0  # F R / (E h^3) with E = h = 1
+    f_ref = np.interp(probe, e_h, f_ccx)
+    np.testing.assert_allclose(f_model[1:], f_ref[1:], rtol=0.02)
+    assert f_model[0] == pytest.approx(f_ref[0], rel=0.05)

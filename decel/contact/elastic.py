@@ -60,7 +60,8 @@ from decel import _validate as v
 __all__ = ["ShellCurve", "shell_curve", "inversion_deflection", "reissner_stiffness",
            "universal_curve", "compute_universal_curve", "elastic_ground_table", "shell_force",
            "shell_energy", "shell_period", "PENALTY",
-           "UNIVERSAL_R_OVER_H", "STORED_CURVE", "STORED_NU", "STORED_NODES"]
+           "UNIVERSAL_R_OVER_H", "STORED_CURVE", "STORED_NU", "STORED_NODES",
+           "CALCULIX_CURVE"]
 
 PENALTY = 1.0e4  # the plane's penalty spring at each node, in units of E h^2 / R [-]
 UNIVERSAL_R_OVER_H = 500.0  # R / h of the shell behind the universal curve [-]
@@ -489,6 +490,9 @@ def _extend(x, y, at):
 #: the stored universal curve (``tools/shell_table.py`` writes it; a test recomputes it)
 STORED_CURVE = Path(__file__).with_name("shell_curve.csv")
 STORED_NU = 0.35  # the Poisson ratio of the stored curve (the paper's) [-]
+#: an independent result: CalculiX on the same shell and plane (``tools/calculix_shell.py``;
+#: R / h = 50, nu = 0.35, flattened branch), columns ``e / h`` and ``F R / (E h^3)`` [-]
+CALCULIX_CURVE = Path(__file__).with_name("calculix_shell.csv")
 STORED_NODES = 400  # the mesh of the stored curve [-]
 
 
