@@ -152,3 +152,19 @@ def test_sensitivity_finds_the_input_that_matters():
         sensitivity(p, {"zz": (1.0, 2.0)})
     with pytest.raises(ValueError, match="empty range"):
         sensitivity(p, {"H": (2.0, 1.0)})
+
+
+def test_sensitivity_varies_the_ground_s_damping():
+    """"ground_damping" is an uncertain input like the ground's stiffness: it adds to the
+    contact's Stokes damping of every drop, so a softer ground can keep the damping a soft
+    ground has."""
+    from decel.design.sensitivity import _drop
+
+    p = BASE.replace(k=20000.0)
+    q = _drop(p, ("ground_scale", "ground_damping"), (0.5, 100.0))
+    assert q.A == pytest.approx(p.A + 100.0) and q.K == pytest.approx(0.5 * p.K)
+    s = sensitivity(p, {"H": (1.0, 3.0), "ground_damping": (0.0, 200.0)}, n=16)
+    assert s.inputs == ("H", "ground_damping")
+    assert np.all(np.isfinite(s.total))
+    with pytest.raises(ValueError, match="unknown"):
+        sensitivity(p, {"ground_stiffness": (0.1, 1.0)}, n=16)

@@ -630,3 +630,33 @@ def test_an_inadmissible_start_is_an_infeasible_design():
     e = evaluate(prob, [[10.0], [1200.0]])
     assert not e.ok[0] and not e.feasible[0] and np.isinf(e.peak_g[0])
     assert e.ok[1] and np.isfinite(e.peak_g[1])
+
+
+def test_a_floor_strike_on_the_ground_goes_into_the_ground():
+    """The rule for a floor strike while the container is on the ground: the flattened wall
+    under the payload is backed by the ground, so the strike's force passes into the ground
+    (the payload feels it, the container's shell does not). Then the momentum balance of
+    container and payload is d/dt (M Z' + m (Z' + z')) = N + W_floor - (M + m) g (no air
+    drag in this preset): the change of the total momentum equals the ground's impulse, the
+    floor strike's included, plus gravity's. Were the strike applied to the container
+    instead, W_floor would drop out and the balance would fail by the strike's impulse."""
+    p = decel.presets["concrete-2m"]
+    assert p.Ba == 0.0
+    r = decel.simulate(p, t_end=0.05, max_step=2e-6)
+    on_ground = np.zeros(r.t.size, dtype=bool)  # samples of segments in contact, on the floor
+    for seg in r.segments:
+        if seg.mode.contact and seg.mode.wall < 0:
+            on_ground |= (r.t >= seg.t0) & (r.t <= seg.t1)
+    assert on_ground.any()  # the drop has a floor strike on the ground
+    momentum = p.M * r.Zdot + p.m * (r.Zdot + r.zdot)
+    floor = np.where(on_ground, r.wall_force, 0.0)
+    external = r.ground_force + floor - (p.M + p.m) * p.g
+
+    def integral(f):
+        return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(r.t)))
+
+    scale = (p.M + p.m) * p.V0  # the impact momentum [N s]
+    assert abs(momentum[-1] - momentum[0] - integral(external)) < 1e-5 * scale
+    strike = integral(floor)
+    assert strike > 0.05 * scale  # the strike's impulse is not negligible
+    assert abs(momentum[-1] - momentum[0] - (integral(external) - strike)) > 0.04 * scale

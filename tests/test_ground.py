@@ -31,9 +31,27 @@ def test_unknown_ground_lists_the_known_ones():
     with pytest.raises(ValueError, match=r"'mud': unknown; known grounds: concrete, grass, "
                        r"sand, water"):
         gr.ground("mud")
-    with pytest.raises(ValueError, match=r"known grounds: concrete, grass, sand, water"):
-        gr.Ground(name="ice")
     assert tuple(gr.GROUNDS) == ("concrete", "grass", "sand", "water")
+    with pytest.raises(ValueError, match="a ground needs a name"):
+        gr.Ground(name=" ")
+
+
+def test_a_fifth_ground_works_like_the_four():
+    """The paper's four grounds are the calibrated ones (``ground(name)``), not the only
+    ones: a user's own ground (here "ice": stiffer, little damping) goes on a drop, into a
+    design problem's scenarios and through the design tool's evaluation."""
+    from decel import design
+
+    ice = gr.Ground(name="ice", stiffness_scale=2.0, damping=5.0)
+    q = gr.on_ground(BASE, ice)
+    assert q.K == pytest.approx(2.0 * BASE.K) and q.A == pytest.approx(BASE.A + 5.0)
+    assert decel.simulate(q, t_end=0.05).status == "success"
+    base = decel.presets["concrete-2m"].replace(payload_height=0.05)
+    prob = design.Problem(base=base, variables={"k": (2e4, 6e4)}, heights=(1.0,),
+                          grounds=(None, gr.ground("grass"), ice))
+    assert prob.n_scenarios == 3
+    ev = design.evaluate(prob, np.array([[3e4]]))
+    assert np.isfinite(ev.peak_g[0])
 
 
 @pytest.mark.parametrize("field, value, msg", [

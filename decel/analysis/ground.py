@@ -100,8 +100,9 @@ class Ground:
     Attributes
     ----------
     name : str
-        The surface, one of :data:`GROUNDS` (``"concrete"``, ``"grass"``, ``"sand"``,
-        ``"water"``).
+        The surface [-]: one of the paper's :data:`GROUNDS` (``"concrete"``, ``"grass"``,
+        ``"sand"``, ``"water"``, calibrated by :func:`ground`) or any other name of the
+        user's own ground (a fifth works like the four).
     stiffness_scale : float
         Factor s on the contact law ``a, b, c, K`` [-], > 0; default 1 (the base's law).
     damping : float
@@ -112,16 +113,18 @@ class Ground:
     Raises
     ------
     ValueError
-        For an unknown ``name`` or a parameter out of its range.
+        For an empty ``name`` or a parameter out of its range.
 
     Examples
     --------
     >>> Ground(name="sand", stiffness_scale=0.5).damping
     0.0
-    >>> Ground(name="mud")
+    >>> Ground(name="mud", stiffness_scale=0.2, damping=300.0).name   # the user's own ground
+    'mud'
+    >>> Ground(name="")
     Traceback (most recent call last):
     ...
-    ValueError: ground 'mud': unknown; known grounds: concrete, grass, sand, water
+    ValueError: name = '': a ground needs a name
     """
 
     name: str
@@ -130,7 +133,8 @@ class Ground:
     drag: float = 0.0
 
     def __post_init__(self) -> None:
-        _known(self.name)
+        if not isinstance(self.name, str) or not self.name.strip():
+            raise ValueError(f"name = {self.name!r}: a ground needs a name")
         v.positive("stiffness_scale", self.stiffness_scale, "-")
         v.nonnegative("damping", self.damping, "N s/m")
         v.nonnegative("drag", self.drag, "kg/m")

@@ -12,6 +12,9 @@ Uncertain inputs (a subset, with ranges):
 - ``"H"``: drop height [m] (sets ``V0 = sqrt(2 g H)``);
 - ``"ground_scale"``: stiffness scale of the ground on the contact law [-]
   (:class:`decel.analysis.ground.Ground`);
+- ``"ground_damping"``: the ground's damping added to the contact's Stokes term [N s/m]
+  (``Ground.damping``): a soft ground's damping is as uncertain as its stiffness, and a
+  ground made softer without it is a different, livelier ground;
 - any numeric :class:`~decel.model.params.DropParams` field: ``"M"``, ``"m"`` [kg],
   ``"Delta"``, ``"delta"`` [N] (friction), ``"A"``, ``"alpha"`` [N s/m], ...
 """
@@ -36,7 +39,7 @@ __all__ = ["sensitivity", "Sensitivity", "SPECIAL_INPUTS"]
 _RESAMPLES = 999  # bootstrap resamples of the intervals [-]
 
 #: inputs that are not DropParams fields -> unit
-SPECIAL_INPUTS = MappingProxyType({"H": "m", "ground_scale": "-"})
+SPECIAL_INPUTS = MappingProxyType({"H": "m", "ground_scale": "-", "ground_damping": "N s/m"})
 _NUMERIC = tuple(f.name for f in fields(DropParams) if f.name in UNITS)
 
 
@@ -77,17 +80,20 @@ class Sensitivity:
 
 
 def _drop(params: DropParams, names, row) -> DropParams:
-    changes, height, scale = {}, None, None
+    changes, height, scale, damping = {}, None, None, None
     for name, x in zip(names, row):
         if name == "H":
             height = float(x)
         elif name == "ground_scale":
             scale = float(x)
+        elif name == "ground_damping":
+            damping = float(x)
         else:
             changes[name] = float(x)
     p = params.replace(**changes)
-    if scale is not None:
-        p = on_ground(p, Ground(name="concrete", stiffness_scale=scale))
+    if scale is not None or damping is not None:
+        p = on_ground(p, Ground(name="concrete", stiffness_scale=1.0 if scale is None
+                                else scale, damping=0.0 if damping is None else damping))
     if height is not None:
         p = p.replace(V0=impact_speed(height, p.g))
     return p
