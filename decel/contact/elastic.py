@@ -58,7 +58,8 @@ import scipy.sparse.linalg as spla
 from decel import _validate as v
 
 __all__ = ["ShellCurve", "shell_curve", "inversion_deflection", "reissner_stiffness",
-           "universal_curve", "compute_universal_curve", "elastic_ground_table", "shell_force",
+           "universal_curve", "universal_force", "compute_universal_curve", "elastic_ground_table",
+           "shell_force",
            "shell_energy", "shell_period", "PENALTY",
            "UNIVERSAL_R_OVER_H", "STORED_CURVE", "STORED_NU", "STORED_NODES",
            "CALCULIX_CURVE"]
@@ -610,17 +611,51 @@ def elastic_ground_table(*, E: float, h: float, R: float, nu: float, e_max: floa
                                [e_c - jump], np.linspace(e_c + jump, xm, n_hi)])
     else:
         grid = np.linspace(0.0, xm, points)
-    flat = x <= e_c
-    vals = np.where(grid <= e_c, np.interp(grid, x[flat], f[flat]),
-                    np.interp(grid, x[~flat], f[~flat]))
+    vals = _least_energy(grid, nu)[0]
     scale = E * h**3 / R
     return tuple((float(g * h), float(max(val, 0.0) * scale)) for g, val in zip(grid, vals))
 
 
-def _branch_arrays(nu: float):
-    x, f, e_c = universal_curve(nu)
-    flat = x <= e_c
-    return x[flat], f[flat], x[~flat], f[~flat], e_c
+def _least_energy(x, nu: float):
+    """``f(e / h) = F R / (E h^3)`` of :func:`universal_curve` at ``x`` [-], each point on
+    its branch of least energy (the flattened one up to ``e_c``, the inverted beyond), and
+    the curve's arrays ``(x, f, e_c)``."""
+    xs, fs, e_c = universal_curve(nu)
+    flat = xs <= e_c
+    f = np.where(x <= e_c, np.interp(x, xs[flat], fs[flat]), np.interp(x, xs[~flat], fs[~flat]))
+    return f, (xs, fs, e_c)
+
+
+def universal_force(e_over_h, nu: float) -> np.ndarray:
+    """``f = F R / (E h^3)`` [-] of the thin elastic shell at ``e / h`` [-] in [0, 5], on
+    the branch of least energy (:func:`universal_curve`).
+
+    Parameters
+    ----------
+    e_over_h : float or array_like
+        Deflection over thickness [-], in [0, 5].
+    nu : float
+        Poisson ratio [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``f`` [-], of the shape of ``e_over_h``.
+
+    Examples
+    --------
+    >>> bool(2.2 < float(universal_force(1.0, 0.35)) < 2.6)
+    True
+    """
+    return _least_energy(_ratio(e_over_h, 1.0), nu)[0]
+
+
+def _ratio(e, h: float) -> np.ndarray:
+    """``e / h`` [-] for deflections ``e`` [m] in [0, 5 h]; ValueError otherwise."""
+    x = np.asarray(e, dtype=float) / h
+    if np.any(~np.isfinite(x)) or np.any(x < 0.0) or np.any(x > 5.0 + 1e-9):
+        raise ValueError(f"e [m]: must be in [0, 5 h = {5.0 * h:.6g} m]")
+    return x
 
 
 def shell_force(e, *, E: float, h: float, R: float, nu: float):
@@ -652,11 +687,7 @@ def shell_force(e, *, E: float, h: float, R: float, nu: float):
     True
     """
     E, h, R, nu = _check(E, h, R, nu)
-    x = np.asarray(e, dtype=float) / h
-    if np.any(~np.isfinite(x)) or np.any(x < 0.0) or np.any(x > 5.0 + 1e-9):
-        raise ValueError(f"e [m]: must be in [0, 5 h = {5.0 * h:.6g} m]")
-    xf, ff, xi, fi, e_c = _branch_arrays(nu)
-    return np.where(x <= e_c, np.interp(x, xf, ff), np.interp(x, xi, fi)) * E * h**3 / R
+    return _least_energy(_ratio(e, h), nu)[0] * E * h**3 / R
 
 
 def shell_energy(e, *, E: float, h: float, R: float, nu: float):
@@ -677,17 +708,16 @@ def shell_energy(e, *, E: float, h: float, R: float, nu: float):
         The energy [J], of the shape of ``e``.
     """
     E, h, R, nu = _check(E, h, R, nu)
-    x = np.asarray(e, dtype=float) / h
-    if np.any(~np.isfinite(x)) or np.any(x < 0.0) or np.any(x > 5.0 + 1e-9):
-        raise ValueError(f"e [m]: must be in [0, 5 h = {5.0 * h:.6g} m]")
-    xf, ff, xi, fi, e_c = _branch_arrays(nu)
+    x = _ratio(e, h)
+    F, (xs, fs, e_c) = _least_energy(x, nu)
+    flat = xs <= e_c
+    xf, ff, xi, fi = xs[flat], fs[flat], xs[~flat], fs[~flat]
     nodes = np.concatenate([xf, [e_c], xi])
     vals = np.concatenate([ff, [np.interp(e_c, xf, ff)], fi])
     order = np.argsort(nodes, kind="mergesort")
     nodes, vals = nodes[order], vals[order]
     # the force's work on each interval, then the part of the last interval
     work = np.concatenate([[0.0], np.cumsum(0.5 * (vals[1:] + vals[:-1]) * np.diff(nodes))])
-    F = np.where(x <= e_c, np.interp(x, xf, ff), np.interp(x, xi, fi))
     i = np.clip(np.searchsorted(nodes, x, side="right") - 1, 0, nodes.size - 2)
     start = np.where(x <= e_c, np.interp(nodes[i], xf, ff), vals[i])
     out = work[i] + 0.5 * (start + F) * (x - nodes[i])

@@ -407,13 +407,12 @@ def plot_elastic_shell(nu: float, *, e_max: float = 5.0) -> Figure:
     """
     nu = v.in_range("nu", nu, -1.0, 0.5, "-")
     e_max = v.in_range("e_max", e_max, 0.0, 5.0 + 1e-12, "-")
-    x, f, e_c = elastic.universal_curve(nu)
+    e_c = elastic.universal_curve(nu)[2]
     a, b, c = contact.force_coefficients(E=1.0, h=1.0, R=1.0, nu=nu)
     e_c_law = contact.critical_ratio(nu)
     e = np.linspace(1e-3, e_max, _N_CURVE)
     law = contact.force(e, a=a, b=b, c=c, e_c=e_c_law)
-    shell = np.where(e <= e_c, np.interp(e, x[x <= e_c], f[x <= e_c]),
-                     np.interp(e, x[x > e_c], f[x > e_c]))
+    shell = elastic.universal_force(e, nu)
     k_R = elastic.reissner_stiffness(E=1.0, h=1.0, R=elastic.UNIVERSAL_R_OVER_H, nu=nu)
     k_R *= elastic.UNIVERSAL_R_OVER_H  # in units of E h^2 / R: 4 / sqrt(3 (1 - nu^2))
     fig, (ax1, ax2) = figure(1, 2, height=3.6)

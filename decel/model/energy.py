@@ -30,7 +30,7 @@ import math
 import numpy as np
 
 from decel._jit import jit
-from decel.model.equations import _variant
+from decel.model.equations import _variant, table_interval
 from decel.model.layout import (
     GROUND_TABLE,
     N_STATE,
@@ -69,10 +69,7 @@ _W, _REL = int(State.W_coupling), int(State.D_release)
 def _table_energy(par, e):
     """Energy [J] of the tabulated ground force at deflection ``e`` [m] (exact integral of
     the piecewise-linear force)."""
-    n = par.table_n
-    i = 0
-    while i < n - 2 and e > par.table_e[i + 1]:
-        i += 1
+    i = min(table_interval(par, e), par.table_n - 1) - 1  # the segment of table_force
     de = e - par.table_e[i]
     slope = (par.table_F[i + 1] - par.table_F[i]) / (par.table_e[i + 1] - par.table_e[i])
     return par.table_U[i] + par.table_F[i] * de + 0.5 * slope * de * de

@@ -28,7 +28,7 @@ from decel.model.params import GROUND_LAWS, TABLE_POINTS, UNITS, WALL_LAWS, Drop
 
 __all__ = ["State", "N_STATE", "Mode", "MODE_DTYPE", "PARAM_DTYPE", "PARAM_DTYPE_SMALL",
            "PARAM_DTYPES", "param_dtype", "NUMERIC_FIELDS",
-           "param_record", "param_records", "GROUND_LAWS", "WALL_LAWS", "GROUND_SHELL",
+           "param_record", "param_records", "derive", "GROUND_LAWS", "WALL_LAWS", "GROUND_SHELL",
            "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "WALL_RESTITUTION", "TABLE_POINTS", "Out",
            "N_OUT", "Series", "N_SERIES", "Count", "N_COUNT"]
 
@@ -160,14 +160,30 @@ PARAM_DTYPE_SMALL = param_dtype(2)
 PARAM_DTYPES = (PARAM_DTYPE_SMALL, PARAM_DTYPE)
 
 
+def derive(rows: np.recarray) -> None:
+    """Compute the derived fields of parameter records from their own fields, in place:
+    the rattle space ``clearance`` [m] and the restitution wall's damping factor
+    ``wall_chi`` [-] (:func:`decel.contact.wall.damping_factor`). A sweep that sets fields
+    of copied records calls it again.
+
+    Parameters
+    ----------
+    rows : numpy.recarray
+        Records of :data:`PARAM_DTYPE` or :data:`PARAM_DTYPE_SMALL`.
+    """
+    rows.clearance = rows.L0 - rows.h_wall - 0.5 * rows.payload_height
+    restitution = rows.wall_law == WALL_LAWS.index("restitution")
+    chi = {e: damping_factor(e) for e in np.unique(rows.wall_restitution[restitution]).tolist()}
+    rows.wall_chi = [chi[e] if r else 0.0
+                     for e, r in zip(rows.wall_restitution.tolist(), restitution.tolist())]
+
+
 def _fill(rec, p: DropParams) -> None:
     for name in NUMERIC_FIELDS:
         rec[name] = float(getattr(p, name))
     rec["payload"] = bool(p.payload)
-    rec["clearance"] = p.clearance
     rec["ground_law"] = GROUND_LAWS.index(p.ground_law)
     rec["wall_law"] = WALL_LAWS.index(p.wall_law)
-    rec["wall_chi"] = damping_factor(p.wall_restitution) if p.wall_law == "restitution" else 0.0
     n = len(p.ground_table)
     rec["table_n"] = n
     if n:
@@ -199,6 +215,7 @@ def param_records(ps) -> np.recarray:
     out = out.view(np.recarray)
     for i, p in enumerate(ps):
         _fill(out[i], p)
+    derive(out)
     return out
 
 

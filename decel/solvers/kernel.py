@@ -77,19 +77,19 @@ from decel.model.synchrony import synchronism_at
 from decel.solvers.peaks import mode_of, refine_peaks
 from decel.solvers.settings import SETTINGS, Status
 from decel.solvers.stepper import (
-    LAST_STEP_SLACK,
-    MAX_FACTOR,
-    MIN_FACTOR,
-    ORDER_EXP,
-    SAFETY,
+    FIT_AT_END,
+    FIT_UNDERFLOW,
     dip_on_step,
     dp_dense,
     dp_step,
     error_norm,
     first_step,
+    fit_step,
+    grow_step,
     guard_offsets,
     rise_on_step,
     root_on_step,
+    shrink_step,
     step_to,
     violated_at_start,
 )
@@ -274,15 +274,10 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
         while fired < 0 and t < t_end:
             if seg_steps >= _MAX_STEPS:
                 return _STEPS, t
-            h = min(h, max_step)
-            remaining = t_end - t
-            tiny = 16.0 * np.spacing(max(abs(t), 1.0))
-            if remaining <= tiny:
+            h, last, fit = fit_step(t, h, t_end, max_step)
+            if fit == FIT_AT_END:
                 break
-            last = h >= remaining * (1.0 - LAST_STEP_SLACK)
-            if last:
-                h = remaining
-            if h <= tiny:
+            if fit == FIT_UNDERFLOW:
                 return _UNDERFLOW, t
             dp_step(y, f, h, par, mode, paper, K, ynew, err, tmp)
             seg_nfev += 6
@@ -290,7 +285,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             if not math.isfinite(en):
                 return _NONFINITE, t
             if en > 1.0:
-                h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+                h = shrink_step(h, en)
                 rejected = True
                 continue
             first = -1
@@ -392,8 +387,7 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
             seg_of[n_s] = n_g
             n_s += 1
             seg_steps += 1
-            grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
-            h *= min(grow, 1.0) if rejected else grow
+            h = grow_step(h, en, rejected)
             rejected = False
         if fired >= 0 and violated < 0:
             if n_s >= cap_s:

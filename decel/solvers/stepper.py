@@ -28,7 +28,8 @@ from decel.solvers.settings import SETTINGS, Status, guard_family, guard_scale, 
 
 __all__ = ["SolverError", "DP_A", "DP_B", "DP_C", "DP_E", "DP_P", "SAFETY", "MIN_FACTOR",
            "MAX_FACTOR", "ORDER_EXP", "LAST_STEP_SLACK", "GOLDEN", "dp_step", "dp_dense",
-           "error_norm", "root_on_step", "dip_on_step", "rise_on_step", "step_to", "first_step",
+           "error_norm", "fit_step", "shrink_step", "grow_step", "FIT_STEP", "FIT_AT_END",
+           "FIT_UNDERFLOW", "root_on_step", "dip_on_step", "rise_on_step", "step_to", "first_step",
            "guard_offsets", "violated_at_start"]
 
 # Dormand-Prince 5(4) tableau (identical to scipy.integrate.RK45)
@@ -158,6 +159,86 @@ def dp_dense(y, K, h, s, out):
     for j in range(_N):
         out[j] = y[j] + h * (w0 * K[0, j] + w2 * K[2, j] + w3 * K[3, j]
                              + w4 * K[4, j] + w5 * K[5, j] + w6 * K[6, j])
+
+
+FIT_STEP, FIT_AT_END, FIT_UNDERFLOW = 0, 1, 2  # what fit_step found [-]
+
+
+@jit()
+def fit_step(t, h, t_to, max_step):
+    """The step to try from ``t`` towards ``t_to`` [s]: ``h`` capped by ``max_step`` and
+    stretched to land on ``t_to`` when within ``LAST_STEP_SLACK`` of it.
+
+    Parameters
+    ----------
+    t : float
+        The time [s].
+    h : float
+        The step the controller proposes [s].
+    t_to : float
+        The end of the stretch [s].
+    max_step : float
+        Largest step [s].
+
+    Returns
+    -------
+    tuple
+        ``(h, last, fit)``: the step [s], whether it lands on ``t_to`` [-], and
+        ``FIT_STEP`` (take it), ``FIT_AT_END`` (``t_to`` is reached within round-off) or
+        ``FIT_UNDERFLOW`` (the step underflows the time) [-].
+    """
+    h = min(h, max_step)
+    remaining = t_to - t
+    tiny = 16.0 * np.spacing(max(abs(t), 1.0))
+    if remaining <= tiny:
+        return h, False, FIT_AT_END
+    last = h >= remaining * (1.0 - LAST_STEP_SLACK)
+    if last:
+        h = remaining
+    if h <= tiny:
+        return h, last, FIT_UNDERFLOW
+    return h, last, FIT_STEP
+
+
+@jit()
+def shrink_step(h, en):
+    """The step to retry after a rejected step.
+
+    Parameters
+    ----------
+    h : float
+        The rejected step [s].
+    en : float
+        Its error norm [-], > 1.
+
+    Returns
+    -------
+    float
+        The smaller step [s].
+    """
+    return h * max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+
+
+@jit()
+def grow_step(h, en, rejected):
+    """The next step after an accepted one (not growing right after a rejection).
+
+    Parameters
+    ----------
+    h : float
+        The accepted step [s].
+    en : float
+        Its error norm [-], <= 1.
+    rejected : bool
+        A step was rejected before this one was accepted [-].
+
+    Returns
+    -------
+    float
+        The next step [s].
+    """
+    grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
+    return h * (min(grow, 1.0) if rejected else grow)
 
 
 @jit()
@@ -543,15 +624,10 @@ def step_to(t, y, f, t_hit, rtol, atol, max_step, par, mode, paper, K, vec):
     while t < t_hit:
         if steps >= _MAX_STEPS:
             return _STEPS, nfev
-        h = min(h, max_step)
-        remaining = t_hit - t
-        tiny = 16.0 * np.spacing(max(abs(t), 1.0))
-        if remaining <= tiny:
+        h, last, fit = fit_step(t, h, t_hit, max_step)
+        if fit == FIT_AT_END:
             break
-        last = h >= remaining * (1.0 - LAST_STEP_SLACK)
-        if last:
-            h = remaining
-        if h <= tiny:
+        if fit == FIT_UNDERFLOW:
             return _UNDERFLOW, nfev
         dp_step(y, f, h, par, mode, paper, K, ynew, err, tmp)
         nfev += 6
@@ -559,14 +635,13 @@ def step_to(t, y, f, t_hit, rtol, atol, max_step, par, mode, paper, K, vec):
         if not math.isfinite(en):
             return _NONFINITE, nfev
         if en > 1.0:
-            h *= max(MIN_FACTOR, SAFETY * en**ORDER_EXP)
+            h = shrink_step(h, en)
             rejected = True
             continue
         t = t_hit if last else t + h
         y[:] = ynew
         f[:] = K[6]
         steps += 1
-        grow = min(MAX_FACTOR, SAFETY * en**ORDER_EXP) if en > 0.0 else MAX_FACTOR
-        h *= min(grow, 1.0) if rejected else grow
+        h = grow_step(h, en, rejected)
         rejected = False
     return _OK, nfev

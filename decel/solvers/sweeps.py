@@ -22,10 +22,9 @@ import numba
 import numpy as np
 
 from decel import _validate as v
-from decel.contact.wall import damping_factor
 from decel.model.energy import DISSIPATION_KEYS, budget
 from decel.model.equations import N_STATE, VARIANTS
-from decel.model.layout import Out, Series, State, param_record, param_records
+from decel.model.layout import Out, Series, State, derive, param_record, param_records
 from decel.model.params import UNITS, DropParams
 from decel.solvers import kernel
 from decel.solvers.drop import check_start, initial_state
@@ -205,10 +204,7 @@ class GridPoints(Sequence):
         mesh = np.meshgrid(*self.axes.values(), indexing="ij")
         for name, values in zip(self.axes, mesh):
             rows[name] = values.ravel()
-        rows.clearance = rows.L0 - rows.h_wall - 0.5 * rows.payload_height
-        if "wall_restitution" in self.axes and self.base.wall_law == "restitution":
-            chi = {e: damping_factor(e) for e in np.unique(rows.wall_restitution).tolist()}
-            rows.wall_chi = [chi[e] for e in rows.wall_restitution.tolist()]
+        derive(rows)
         return rows
 
 
