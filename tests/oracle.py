@@ -14,7 +14,9 @@ sliding (``-Delta sZ``, ``-delta sz``) or the unknown holding force of a stuck c
 whose acceleration is then 0. ``"consistent"``: ``Mq = [[M+m, m], [m, m]]``, ``G = (F_Z + Q,
 Q + P)`` with ``F_Z`` the ground and air forces on the container, ``P = f(z) - alpha z' +
 W_int`` the internal force on the payload, ``Q = -m g + W_gnd`` its external one (walls:
-penalty ``k_wall d + c_wall d d'``); the ground only pushes (``release``/``regrip``).
+penalty ``k_wall d + c d d'``, with ``c = c_wall`` for the law ``"hunt-crossley"`` and
+``c = chi k_wall / v_in`` for ``"restitution"``, ``v_in`` the strike's impact speed and
+``chi`` from the closed form of :func:`restitution_chi`); the ground only pushes (``release``/``regrip``).
 ``"paper"``: ``Mq = diag(M, M+m)``, ``G = (F_Z - f(z), -m g + f(z) - alpha z')``.
 """
 
@@ -27,7 +29,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq, minimize_scalar
 
-__all__ = ["OracleDrop", "drop"]
+__all__ = ["OracleDrop", "drop", "restitution_chi"]
 
 _LIFT_FRACTION = 1e-12  # a release this close (x L0) to zero deflection is a lift [-]
 _AT_REST = 1e-6  # a regrip slower than this (x V0) is at rest: a turn as well [-]
@@ -90,6 +92,25 @@ class _Mode:
     sz: int  # sliding sign of z' (+1/-1), 0 stuck
     grip: bool = True  # the ground pushes (consistent variant)
     wall: int = 0  # payload-wall contact: 0, -1 bottom, +1 top
+    strike: float = 0.0  # impact speed of the current wall strike [m/s]
+
+
+def restitution_chi(e):
+    """Damping factor ``chi`` [-] of ``F = k d (1 + chi d' / v_in)`` whose free strike
+    rebounds with restitution ``e`` [-], from the strike's first integral.
+
+    With ``u = d' / v_in`` and ``x`` the scaled penetration, ``u du / (1 + chi u) = -x dx``;
+    integrated from entry (``x = 0``, ``u = 1``) to exit (``x = 0``, ``u = -e``) it gives
+    ``chi (1 + e) = ln((1 + chi) / (1 - chi e))``, one root in ``0 < chi < 1 / e``.
+    """
+    e = float(e)
+    if e >= 1.0:
+        return 0.0
+
+    def f(chi):
+        return math.log1p(chi) - math.log1p(-chi * e) - chi * (1.0 + e)
+
+    return brentq(f, 1e-6, (1.0 - 1e-14) / e, xtol=1e-15)
 
 
 def _sgn(x):
@@ -108,6 +129,8 @@ class _Drop:
         for name in ("M", "m", "k", "l0", "l1", "L0", "a", "b", "c", "e_c", "K", "A", "B",
                      "Delta", "Ba", "alpha", "delta", "V0", "gap", "g", "k_wall", "c_wall"):
             setattr(self, name, float(getattr(p, name)))
+        self.restitution = p.wall_law == "restitution"
+        self.chi = restitution_chi(p.wall_restitution) if self.restitution else 0.0
         self.has_payload = bool(p.payload)
         self.clear = float(p.clearance)
         self.paper = variant == "paper"
@@ -165,8 +188,11 @@ class _Drop:
         if self.walls and mode.wall:
             db, dbd, dt, dtd = self.penetration(Z, Zd, z, zd, mode.contact)
             d, dd = (db, dbd) if mode.wall < 0 else (dt, dtd)
-            push = -mode.wall * (self.k_wall * d + self.c_wall * d * dd)  # Hunt-Crossley
-            P_wall = self.c_wall * d * dd * dd
+            c = self.c_wall
+            if self.restitution:
+                c = self.chi * self.k_wall / mode.strike if mode.strike > 0.0 else 0.0
+            push = -mode.wall * (self.k_wall * d + c * d * dd)  # Hunt-Crossley
+            P_wall = c * d * dd * dd
             if mode.wall < 0 and mode.contact:  # bottom, flattened on the ground
                 W_gnd = push
             else:
@@ -278,9 +304,9 @@ class _Drop:
         if kind == "release" and self.L0 - y[0] <= _LIFT_FRACTION * self.L0:
             kind = "lift"  # at zero deflection a release is the lift it coincides with
         if kind == "touch":
-            return kind, _Mode(True, 1, _sgn(y[1]), mode.sz, True, mode.wall)
+            return kind, _Mode(True, 1, _sgn(y[1]), mode.sz, True, mode.wall, mode.strike)
         if kind == "lift":
-            return kind, _Mode(False, 1, _sgn(y[1]), mode.sz, True, mode.wall)
+            return kind, _Mode(False, 1, _sgn(y[1]), mode.sz, True, mode.wall, mode.strike)
         if kind == "release":  # a stuck container (Z' = 0) moves off freely, and upwards:
             # N = -(its other forces) fell through 0, so they rise through 0 [N]
             return kind, replace(mode, grip=False, sZ=_dir(y[1], mode.sZ) if mode.sZ else 1)
@@ -293,10 +319,12 @@ class _Drop:
         if kind == "phase":
             return kind, replace(mode, phase=3 - mode.phase)
         if kind == "wall":
-            db, _, dt, _ = self.penetration(*y[:4], mode.contact)
-            return kind, replace(mode, wall=-1 if abs(db) <= abs(dt) else 1)
+            db, dbd, dt, dtd = self.penetration(*y[:4], mode.contact)
+            if abs(db) <= abs(dt):
+                return kind, replace(mode, wall=-1, strike=dbd)
+            return kind, replace(mode, wall=1, strike=dtd)
         if kind == "wall_off":
-            return kind, replace(mode, wall=0)
+            return kind, replace(mode, wall=0, strike=0.0)
         if kind in ("Z_turn", "z_turn"):
             dof = 0 if kind == "Z_turn" else 1
             y[1 + 2 * dof] = 0.0

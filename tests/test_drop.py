@@ -25,8 +25,10 @@ from decel.model.equations import N_STATE, VARIANTS, forces, rhs
 from decel.model.params import UNITS, DropParams
 from decel.solvers.drop import DropResult, simulate
 
-# c_wall = 0: the payload-wall penalty contact is then elastic (its k_wall d^2/2 is stored)
-NO_DISSIPATION = dict(A=0.0, B=0.0, Delta=0.0, Ba=0.0, alpha=0.0, delta=0.0, c_wall=0.0)
+# restitution 1 (and c_wall = 0): the payload-wall contact is then elastic (its k_wall d^2/2 is
+# stored)
+NO_DISSIPATION = dict(A=0.0, B=0.0, Delta=0.0, Ba=0.0, alpha=0.0, delta=0.0, c_wall=0.0,
+                      wall_restitution=1.0)
 
 
 def _kinetic0(p: DropParams) -> float:
@@ -577,8 +579,8 @@ def test_the_paper_variant_pulls_as_printed():
 
 
 def test_wall_strike_is_a_penalty_impact():
-    """An undamped wall (c_wall = 0) is elastic: the payload leaves it as fast as it came."""
-    p = decel.presets["energy-balance"].replace(c_wall=0.0, alpha=0.0, delta=0.0)
+    """An undamped wall (restitution 1) is elastic: the payload leaves it as fast as it came."""
+    p = decel.presets["energy-balance"].replace(wall_restitution=1.0, alpha=0.0, delta=0.0)
     r = simulate(p, t_end=0.05, rtol=1e-10)
     on = [e for e in r.events if e.kind == "wall"][0]
     off = [e for e in r.events if e.kind == "wall-off" and e.t > on.t][0]

@@ -66,8 +66,11 @@ def test_timeline_stripe_and_phases(runs):
     texts = [t.get_text() for t in ax_a.texts]
     assert texts == [ph.label for ph in phases.impact_phases(r) if ph.t1 <= 0.4]
     # the 13 cm box strikes the floor in phase I, before the container's lowest point, and
-    # its lowest point (the end of phase II) is then past: the sequence stops at I
-    assert texts == ["I"]
+    # its lowest point is then past: the next (the end of a phase II) comes, if at all, only
+    # in a strike after lift-off
+    assert texts[0] == "I"
+    lift = next(e.t for e in r.events if e.kind == "lift")
+    assert all(ph.t1 > lift for ph in phases.impact_phases(r)[1:2])
     small = decel.simulate(P.replace(payload_height=0.05), t_end=0.4, max_step=1e-3)
     fig = figs.plot_timeline(small, wall=small.params.L0 - small.params.h_wall,
                              clearance=small.params.clearance)

@@ -195,7 +195,24 @@ def test_sweep_measures_match_a_direct_computation_on_fine_output(pair):
     # and the measure of the fine DropResult itself agrees with both
     d = lk.drop_locking(r)
     assert d.ridge_offset == pytest.approx(m["ridge_offset"], abs=2 * FINE)
-    assert d.acceleration_correlation == pytest.approx(acc, abs=1e-4)
+    assert d.acceleration_correlation == pytest.approx(acc, abs=2e-4)
+    # ... and exactly what it says it is: the Pearson coefficient with trapezoidal weights on
+    # the samples up to the window's end (the end interpolated), written out here
+    w_end = d.window_end
+    j = np.searchsorted(r.t, w_end, side="right")
+    tt = np.append(r.t[:j], w_end)
+
+    def clip(x):
+        return np.append(x[:j], np.interp(w_end, r.t[keep], x[keep]))
+
+    wts = np.zeros_like(tt)
+    dt = np.diff(tt)
+    wts[:-1] += dt / 2.0
+    wts[1:] += dt / 2.0
+    a, b = clip(r.Zddot), clip(r.payload_acceleration)
+    a, b = a - np.sum(wts * a) / wts.sum(), b - np.sum(wts * b) / wts.sum()
+    trapz = np.sum(wts * a * b) / np.sqrt(np.sum(wts * a * a) * np.sum(wts * b * b))
+    assert d.acceleration_correlation == pytest.approx(trapz, abs=1e-9)
 
 
 def test_paper_variant_at_equilibrium_is_locked_trivially():

@@ -44,8 +44,16 @@ def test_a_strike_in_phase_one_ends_the_papers_sequence():
     strike = next(e for e in r.events if e.kind == "wall")
     z_turn = next(e for e in r.events if e.kind == "Z-turn")
     assert strike.t < z_turn.t  # the box hits the floor while the container still goes down
-    # the payload's lowest point (the end of phase II) came before the end of phase I
-    assert [p.label for p in impact_phases(r)][:2] == ["I"]
+    # the payload's lowest point came in the strike, before the end of phase I: the next one
+    # (the end of a phase II, if any) is reached only after lift-off, in a later strike
+    ph = impact_phases(r)
+    assert ph[0].label == "I"
+    z_turns = [e.t for e in r.events if e.kind == "z-turn"]
+    assert any(strike.t < t < ph[0].t1 for t in z_turns)
+    if len(ph) > 1:
+        lift = next(e.t for e in r.events if e.kind == "lift")
+        assert ph[1].label == "II" and ph[1].t1 > lift
+        assert any(lift < e.t < ph[1].t1 for e in r.events if e.kind == "wall")
 
 
 def test_phases_follow_the_papers_order_and_the_motion(concrete):

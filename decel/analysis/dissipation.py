@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from decel.contact.wall import damping_factor
 from decel.model.energy import DISSIPATION_KEYS
 from decel.model.equations import contact_elastic
 from decel.model.params import DropParams
@@ -15,6 +16,21 @@ from decel.solvers.drop import DropResult
 from decel.springs import force
 
 __all__ = ["dissipation_rates"]
+
+
+def _wall_damping(r: DropResult) -> np.ndarray:
+    """The wall law's damping coefficient ``c`` [N s/m^2] at each sample of ``r``: ``c_wall``
+    for ``"hunt-crossley"``, ``chi k_wall / v_in`` for ``"restitution"`` with ``v_in`` the
+    impact speed of the strike whose segment holds the sample (0 outside strikes)."""
+    p = r.params
+    if p.wall_law != "restitution":
+        return np.full_like(r.t, p.c_wall)
+    chi = damping_factor(p.wall_restitution)
+    starts = np.array([s.t0 for s in r.segments])
+    c_seg = np.array([chi * p.k_wall / s.mode.strike if s.mode.strike > 0.0 else 0.0
+                      for s in r.segments])
+    idx = np.clip(np.searchsorted(starts, r.t, side="right") - 1, 0, len(starts) - 1)
+    return c_seg[idx]
 
 
 def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
@@ -80,8 +96,8 @@ def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
             c, geo = p.clearance, r.Z < p.L0
             e, e_dot = np.where(geo, p.L0 - r.Z, 0.0), np.where(geo, -r.Zdot, 0.0)
             db, db_dot, dt, dt_dot = e - c - r.z, e_dot - r.zdot, r.z - c, r.zdot
-            out["wall_damping"] = p.c_wall * (np.where(db > 0.0, db * db_dot**2, 0.0)
-                                              + np.where(dt > 0.0, dt * dt_dot**2, 0.0))
+            out["wall_damping"] = _wall_damping(r) * (
+                np.where(db > 0.0, db * db_dot**2, 0.0) + np.where(dt > 0.0, dt * dt_dot**2, 0.0))
         released = (r.phase == 0) & (r.Z < p.L0)
         for i in np.flatnonzero(released):
             e_i = p.L0 - float(r.Z[i])

@@ -5,7 +5,9 @@
 - :mod:`decel.contact.elastic`: the force-deflection curve of a thin elastic spherical shell
   pressed on a rigid plane, computed by an axisymmetric large-rotation shell model on its two
   branches (flattened and inverted), its inversion deflection, Reissner's small-deflection
-  limit, and the tabulated curve the drop engine runs (``ground_law="table"``).
+  limit, and the tabulated curve the drop engine runs (``ground_law="table"``);
+- :mod:`decel.contact.wall`: the payload-wall strike set by a coefficient of restitution
+  (the default wall law) and the book's earlier law kept as a named entry.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from decel.contact.printed import (
     friction_work,
     impact_time,
 )
+from decel.contact.wall import BOOK_WALL, book_wall, damping_factor
 
 __all__ = [
     "force_coefficients",
@@ -44,4 +47,7 @@ __all__ = [
     "reissner_stiffness",
     "universal_curve",
     "elastic_ground_table",
+    "damping_factor",
+    "BOOK_WALL",
+    "book_wall",
 ]

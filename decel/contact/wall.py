@@ -13,13 +13,21 @@ at low ``e`` (Flores et al. 2011, Mech. Mach. Theory 46, 1359) and is not the va
 linear spring. Scaling ``d = v_in sqrt(m / k) x`` and ``t = sqrt(m / k) tau`` turns a free
 strike into ``x'' = -x (1 + chi x')`` with ``x(0) = 0``, ``x'(0) = 1``: its restitution
 ``-x'(end)`` depends on ``chi`` alone, whatever the mass, the stiffness and the speed.
-:func:`damping_factor` solves that one equation for the ``chi`` of a requested ``e`` (so the
-law returns ``e`` at every speed, exactly as the engine integrates it), and
+Its first integral, ``u du / (1 + chi u) = -x dx`` with ``u = x'``, taken from entry
+(``x = 0``, ``u = 1``) to exit (``x = 0``, ``u = -e``), gives the restitution in closed form:
+
+``chi (1 + e) = ln((1 + chi) / (1 - chi e))``, with ``0 <= chi < 1 / e``
+
+(the force ``k d (1 + chi u)`` stays compressive, since ``u >= -e > -1 / chi``).
+:func:`damping_factor` solves it for the ``chi`` of a requested ``e`` (so the law returns
+``e`` at every speed), :func:`free_strike_restitution` integrates the strike as a check, and
 :func:`lankarani_nikravesh` gives the published estimate beside it.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
 from functools import lru_cache
 
 from scipy.integrate import solve_ivp
@@ -28,11 +36,15 @@ from scipy.optimize import brentq
 from decel import _validate as v
 
 __all__ = ["damping_factor", "free_strike_restitution", "lankarani_nikravesh",
-           "RESTITUTION_RANGE"]
+           "RESTITUTION_RANGE", "BOOK_WALL", "book_wall"]
 
 #: the restitutions the law is set up for [-] (below 0.05 the damping grows without bound)
 RESTITUTION_RANGE = (0.05, 1.0)
-_CHI_MAX = 200.0  # largest damping factor searched [-]
+#: the wall law of the book's earlier editions (Hunt and Crossley with a constant damping;
+#: the paper gives none), kept as a named entry so that every before/after is computed:
+#: the fields of :class:`decel.model.params.DropParams` it sets
+BOOK_WALL = {"wall_law": "hunt-crossley", "k_wall": 1.0e6, "c_wall": 1.0e5}
+_EPS_POLE = 1e-14  # distance of the upper end from the pole chi = 1 / e [-]
 
 
 def free_strike_restitution(chi: float) -> float:
@@ -84,7 +96,8 @@ def damping_factor(restitution: float) -> float:
     Returns
     -------
     float
-        ``chi`` with :func:`free_strike_restitution` ``(chi) = e`` (to 1e-10) [-].
+        The root of ``chi (1 + e) = ln((1 + chi) / (1 - chi e))`` in ``(0, 1 / e)`` (0 for
+        ``e = 1``), so that :func:`free_strike_restitution` ``(chi) = e`` [-].
 
     Raises
     ------
@@ -101,8 +114,14 @@ def damping_factor(restitution: float) -> float:
                    RESTITUTION_RANGE[1] + 1e-12, "-")
     if e >= 1.0:
         return 0.0
-    return brentq(lambda c: free_strike_restitution(c) - e, 0.0, _CHI_MAX, xtol=1e-12,
-                  rtol=1e-12)
+
+    def excess(chi):  # first integral of the strike, zero at the requested e
+        return math.log1p(chi) - math.log1p(-chi * e) - chi * (1.0 + e)
+
+    # half the small-chi root 3 (1 - e^2) / (2 (1 + e^3)) of the excess's cubic expansion,
+    # where the excess is still negative
+    low = 0.75 * (1.0 - e * e) / (1.0 + e ** 3)
+    return brentq(excess, low, (1.0 - _EPS_POLE) / e, xtol=1e-15)
 
 
 def lankarani_nikravesh(restitution: float) -> float:
@@ -126,3 +145,25 @@ def lankarani_nikravesh(restitution: float) -> float:
     """
     e = v.in_range("restitution", restitution, 0.0, 1.0 + 1e-12, "-")
     return 0.75 * (1.0 - e * e)
+
+
+def book_wall(p):
+    """``p`` with the wall law of the book's earlier editions (:data:`BOOK_WALL`).
+
+    Parameters
+    ----------
+    p : DropParams
+        A drop.
+
+    Returns
+    -------
+    DropParams
+        ``dataclasses.replace(p, **BOOK_WALL)``.
+
+    Examples
+    --------
+    >>> from decel.model.params import DropParams
+    >>> book_wall(DropParams()).wall_law
+    'hunt-crossley'
+    """
+    return replace(p, **BOOK_WALL)

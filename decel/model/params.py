@@ -165,10 +165,17 @@ class DropParams:
         centre before it strikes the wall (:attr:`clearance`).
     k_wall : float
         Stiffness of the payload-wall contact [N/m], > 0 (consistent variant only): a
-        penalty law ``F = k_wall d + c_wall d d'`` in the penetration ``d`` [m].
+        penalty law ``F = k_wall d + c d d'`` in the penetration ``d`` [m]. Default 1e6
+        N/m, the order of Reissner's point-load stiffness ``4 E h^2 / (R sqrt(3 (1 -
+        nu^2)))`` of the printed shell (R = 0.12 m, h = 4.78 mm) in data-sheet acrylic
+        (1.4e6 N/m at E = 3 GPa; :func:`decel.contact.elastic.reissner_stiffness`); the
+        printed E = 47.5 MPa gives 2.2e4 N/m, a box striking a stiff liner or a thick wall
+        up to about 1e9 N/m.
     c_wall : float
-        Hunt-Crossley damping of the payload-wall contact [N s/m^2], >= 0: the damping
-        force ``c_wall d d'`` vanishes at zero penetration (Hunt and Crossley 1975).
+        Hunt-Crossley damping of the payload-wall contact for ``wall_law="hunt-crossley"``
+        [N s/m^2], >= 0: the damping force ``c_wall d d'`` vanishes at zero penetration
+        (Hunt and Crossley 1975). Default 1e5, the book's earlier value (not printed by the
+        paper); unread by the restitution law.
     ground_law : str
         The ground's elastic contact law [-]: ``"shell"`` (default, the paper's energies
         with ``a``, ``K``, ``b``, ``c`` and ``e_c``) or ``"table"`` (the force curve
@@ -181,15 +188,18 @@ class DropParams:
         ``TABLE_POINTS`` (64) points; linear between points and beyond the last (its last
         slope); its energy is the exact integral. Empty for the shell law.
     wall_law : str
-        The payload-wall contact law [-]: ``"hunt-crossley"`` (default: ``k_wall``,
-        ``c_wall``, the book's law, whose restitution falls with the impact speed) or
-        ``"restitution"``: ``k_wall d (1 + chi d' / v_in)`` with ``v_in`` the strike's
-        impact speed and ``chi`` set by :func:`decel.contact.wall.damping_factor` so that
-        every strike returns ``wall_restitution``, whatever its speed (``c_wall`` unread).
+        The payload-wall contact law [-]: ``"restitution"`` (default):
+        ``k_wall d (1 + chi d' / v_in)`` with ``v_in`` the strike's impact speed and
+        ``chi`` set by :func:`decel.contact.wall.damping_factor` so that every strike
+        returns ``wall_restitution``, whatever its speed (``c_wall`` unread); or
+        ``"hunt-crossley"``: ``k_wall d + c_wall d d'``, the law of the book's earlier
+        editions (:data:`decel.contact.wall.BOOK_WALL`), whose restitution falls with the
+        impact speed (0.94 at 1 m/s, 0.71 at 6.2 m/s for the defaults).
     wall_restitution : float
         Coefficient of restitution of a payload-wall strike for ``wall_law="restitution"``
-        [-], in [0.05, 1]; default 0.5 (a box of electronics on an acrylic shell is nearer
-        0.2-0.6, foam liners about 0.45-0.77).
+        [-], in [0.05, 1]; default 0.5, the middle of 0.2-0.6 for a rigid box striking a
+        polymer wall (Goldsmith 1960, *Impact*, tabulates measured restitutions of
+        material pairs); foam liners rebound about 0.45-0.77.
 
     Examples
     --------
@@ -231,7 +241,7 @@ class DropParams:
     c_wall: float = 1.0e5
     ground_law: str = "shell"
     ground_table: tuple = ()
-    wall_law: str = "hunt-crossley"
+    wall_law: str = "restitution"
     wall_restitution: float = 0.5
 
     @property
