@@ -29,6 +29,7 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 from functools import lru_cache
+from types import MappingProxyType
 
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
@@ -36,14 +37,24 @@ from scipy.optimize import brentq
 from decel import _validate as v
 
 __all__ = ["damping_factor", "free_strike_restitution", "lankarani_nikravesh",
-           "RESTITUTION_RANGE", "BOOK_WALL", "book_wall"]
+           "RESTITUTION_RANGE", "BOOK_WALL", "book_wall", "WALL_ALTERNATIVES"]
 
 #: the restitutions the law is set up for [-] (below 0.05 the damping grows without bound)
 RESTITUTION_RANGE = (0.05, 1.0)
 #: the wall law of the book's earlier editions (Hunt and Crossley with a constant damping;
 #: the paper gives none), kept as a named entry so that every before/after is computed:
 #: the fields of :class:`decel.model.params.DropParams` it sets
-BOOK_WALL = {"wall_law": "hunt-crossley", "k_wall": 1.0e6, "c_wall": 1.0e5}
+BOOK_WALL = MappingProxyType({"wall_law": "hunt-crossley", "k_wall": 1.0e6, "c_wall": 1.0e5})
+#: plausible walls around the default (restitution 0.5, ``k_wall`` = 1e6 N/m), one change at
+#: a time: name -> the fields of :class:`decel.model.params.DropParams` it sets (the wall
+#: readings of the ledger, :mod:`decel.paper.claims.walls`)
+WALL_ALTERNATIVES = MappingProxyType({
+    "restitution 0.2": MappingProxyType({"wall_law": "restitution", "wall_restitution": 0.2}),
+    "restitution 0.8": MappingProxyType({"wall_law": "restitution", "wall_restitution": 0.8}),
+    "stiffness x0.1": MappingProxyType({"k_wall": 1.0e5}),
+    "stiffness x10": MappingProxyType({"k_wall": 1.0e7}),
+    "book's Hunt-Crossley": BOOK_WALL,
+})
 _EPS_POLE = 1e-14  # distance of the upper end from the pole chi = 1 / e [-]
 
 

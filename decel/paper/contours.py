@@ -14,6 +14,7 @@ import numpy as np
 
 from decel import _validate as v
 from decel.analysis.locking import sweep_locking
+from decel.contact.wall import WALL_ALTERNATIVES
 from decel.model import VARIANTS
 from decel.paper.presets import CONTOUR_K_RANGE, CONTOUR_PANELS, CONTOUR_T_END, PRESETS
 from decel.solvers import sweep
@@ -77,7 +78,7 @@ def panel_times() -> np.ndarray:
 
 
 def panel_sweep(name: str, *, variant: str, payload_start: str = "equilibrium",
-                k_range: tuple[float, float] = CONTOUR_K_RANGE):
+                k_range: tuple[float, float] = CONTOUR_K_RANGE, wall: str = ""):
     """The k sweep of one panel of Fig. "diffgeomfluid342534" (cached per process).
 
     Parameters
@@ -90,6 +91,9 @@ def panel_sweep(name: str, *, variant: str, payload_start: str = "equilibrium",
         ``"equilibrium"`` (default; the paper's ``z(0) = z_eq``) or ``"unloaded"``.
     k_range : tuple of float, optional
         The k axis's ends [N/m] (:func:`panel_k`); default ``CONTOUR_K_RANGE``.
+    wall : str, optional
+        A key of :data:`decel.contact.wall.WALL_ALTERNATIVES` for another payload-wall law;
+        "" (default) for the preset's.
 
     Returns
     -------
@@ -106,20 +110,24 @@ def panel_sweep(name: str, *, variant: str, payload_start: str = "equilibrium",
     v.choice("name", name, CONTOUR_PANELS)
     v.choice("variant", variant, VARIANTS)
     v.choice("payload_start", payload_start, PANEL_STARTS)
-    return _panel_sweep(name, variant, payload_start, _k_range(k_range))
+    if wall:
+        v.choice("wall", wall, tuple(WALL_ALTERNATIVES))
+    return _panel_sweep(name, variant, payload_start, _k_range(k_range), wall)
 
 
 @cache
 def _panel_sweep(name: str, variant: str, payload_start: str,
-                 k_range: tuple[float, float] = CONTOUR_K_RANGE):
+                 k_range: tuple[float, float] = CONTOUR_K_RANGE, wall: str = ""):
 
-    base = PRESETS[name].replace(payload_start=payload_start)
+    base = PRESETS[name].replace(payload_start=payload_start,
+                                 **(WALL_ALTERNATIVES[wall] if wall else {}))
     return sweep(base, over={"k": panel_k(k_range)}, t_end=CONTOUR_T_END, variant=variant,
                  t_eval=panel_times(), workers=PANEL_WORKERS)
 
 
 def panel_locking(name: str, *, variant: str, payload_start: str = "equilibrium",
-                  k_range: tuple[float, float] = CONTOUR_K_RANGE) -> dict[str, np.ndarray]:
+                  k_range: tuple[float, float] = CONTOUR_K_RANGE,
+                  wall: str = "") -> dict[str, np.ndarray]:
     """:func:`sweep_locking` of :func:`panel_sweep` (cached per process).
 
     Parameters
@@ -132,6 +140,9 @@ def panel_locking(name: str, *, variant: str, payload_start: str = "equilibrium"
         ``"equilibrium"`` (default; the paper's ``z(0) = z_eq``) or ``"unloaded"``.
     k_range : tuple of float, optional
         The k axis's ends [N/m] (:func:`panel_k`); default ``CONTOUR_K_RANGE``.
+    wall : str, optional
+        A key of :data:`decel.contact.wall.WALL_ALTERNATIVES`, or "" (default) for the
+        preset's wall (:func:`panel_sweep`).
 
     Returns
     -------
@@ -154,11 +165,12 @@ def panel_locking(name: str, *, variant: str, payload_start: str = "equilibrium"
     ((200,), 0.0)
     """
     panel_sweep(name, variant=variant, payload_start=payload_start,
-                k_range=k_range)  # validates, runs once
-    return _panel_locking(name, variant, payload_start, _k_range(k_range))
+                k_range=k_range, wall=wall)  # validates, runs once
+    return _panel_locking(name, variant, payload_start, _k_range(k_range), wall)
 
 
 @cache
 def _panel_locking(name: str, variant: str, payload_start: str,
-                   k_range: tuple[float, float] = CONTOUR_K_RANGE) -> dict[str, np.ndarray]:
-    return sweep_locking(_panel_sweep(name, variant, payload_start, k_range))
+                   k_range: tuple[float, float] = CONTOUR_K_RANGE,
+                   wall: str = "") -> dict[str, np.ndarray]:
+    return sweep_locking(_panel_sweep(name, variant, payload_start, k_range, wall))

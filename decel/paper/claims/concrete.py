@@ -44,6 +44,7 @@ import numpy as np
 
 from decel.analysis.phases import bounces, reversals
 from decel.model.params import DropParams
+from decel.paper.claims.walls import with_wall_readings
 from decel.paper.ledger import Claim, Reading
 from decel.paper.presets import PresetMap
 from decel.solvers.drop import DropResult, simulate
@@ -452,10 +453,12 @@ def readings(quantity: Callable[[str, DropParams | None], float], variant: str
     Returns
     -------
     tuple of Reading
-        One per reading, in the order of :data:`READINGS` (nothing computed yet).
+        One per reading, in the order of :data:`READINGS`, then (consistent variant) the
+        wall-law readings :data:`decel.paper.claims.walls.WALL_READINGS` (nothing computed
+        yet).
     """
     return tuple(Reading(name=name, compute=lambda f=change: quantity(variant, f(fitted())))
-                 for name, change in READINGS)
+                 for name, change in with_wall_readings(READINGS, variant))
 
 
 def claims() -> list[Claim]:

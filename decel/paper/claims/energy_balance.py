@@ -34,6 +34,7 @@ import numpy as np
 
 from decel.analysis.dissipation import dissipation_rates
 from decel.model.params import DropParams, impact_speed
+from decel.paper.claims.walls import with_wall_readings
 from decel.paper.ledger import Claim, Reading
 from decel.paper.presets import PRESETS as presets
 from decel.solvers.drop import simulate
@@ -359,7 +360,11 @@ def potential_max_time(r) -> float:
 
 
 def _claim(measure, preset: str, variant: str, readings, **kw) -> Claim:
-    """A claim whose value is ``measure(run)`` [its unit] on the preset and its readings."""
+    """A claim whose value is ``measure(run)`` [its unit] on the preset and its readings
+    (with a payload, the consistent variant's also under the wall-law readings,
+    :data:`decel.paper.claims.walls.WALL_READINGS`)."""
+    if presets[preset].payload:
+        readings = with_wall_readings(readings, variant)
     return Claim(
         compute=lambda: measure(run(preset, variant)),
         readings=tuple(Reading(name=name, compute=lambda ch=change: measure(

@@ -20,9 +20,11 @@ twelve drops once per process.
 
 from __future__ import annotations
 
+from decel.contact.wall import WALL_ALTERNATIVES
 from decel.paper import grounds as gr
+from decel.paper.claims.walls import WALL_LABELS
 from decel.paper.grounds import GROUNDS, TABLE_PEAK_G, TABLE_SYNCHRONISM, TABLE_V0
-from decel.paper.ledger import Claim
+from decel.paper.ledger import Claim, Reading
 
 __all__ = ["claims", "CHAPTER", "PEAK_RTOL", "SYNC_RTOL"]
 
@@ -31,13 +33,26 @@ PEAK_RTOL = 0.10  # the paper's "errors less than 10%" for Table "tab:title2" [-
 SYNC_RTOL = 0.30  # tolerance of a prediction: the calibration's own residual scale [-]
 
 
-def _cell(table: str, i: int, j: int):
+def _cell(table: str, i: int, j: int, wall: str = ""):
+    """The cell ``(i, j)`` of a table, on the calibrated grounds; under another wall
+    (a key of :data:`decel.contact.wall.WALL_ALTERNATIVES`) the grounds are calibrated
+    afresh on that wall before the table is computed."""
     def compute() -> float:
-
-        values = gr.peak_table() if table == "peak" else gr.synchronism_table()
+        if wall:
+            base = gr.default_base().replace(**WALL_ALTERNATIVES[wall])
+            fitted = gr.calibrate(base).grounds
+            grounds = tuple(fitted[name] for name in GROUNDS)
+            make = gr.peak_table if table == "peak" else gr.synchronism_table
+            values = make(grounds, base=base)
+        else:
+            values = gr.peak_table() if table == "peak" else gr.synchronism_table()
         return float(values[i, j])
-
     return compute
+
+
+def _wall_readings(table: str, i: int, j: int) -> tuple[Reading, ...]:
+    return tuple(Reading(name=WALL_LABELS[key], compute=_cell(table, i, j, key))
+                 for key in WALL_ALTERNATIVES)
 
 
 def claims() -> list[Claim]:
@@ -65,6 +80,7 @@ def claims() -> list[Claim]:
                 quantity=f"peak payload, {name}, V0 = {V0:g} m/s (calibration target)",
                 printed=float(TABLE_PEAK_G[i, j]), unit="g", where='Table "tab:title2"',
                 compute=_cell("peak", i, j), rtol=PEAK_RTOL, chapter=CHAPTER,
+                readings=_wall_readings("peak", i, j),
                 statement="tab-title2", cell=f"{name}, V0 = {V0:g} m/s", variant="consistent",
                 basis="fitted model",
                 criterion="within the paper's own 10 % ('errors less than 10%'), after "
@@ -77,6 +93,7 @@ def claims() -> list[Claim]:
                 quantity=f"synchronism, {name}, V0 = {V0:g} m/s (prediction; no printed unit)",
                 printed=float(TABLE_SYNCHRONISM[i, j]), unit="m^2/s", where='Table "tab:title1"',
                 compute=_cell("sync", i, j), rtol=SYNC_RTOL, chapter=CHAPTER,
+                readings=_wall_readings("sync", i, j),
                 statement="tab-title1", cell=f"{name}, V0 = {V0:g} m/s", variant="consistent",
                 basis="fitted model",
             ))

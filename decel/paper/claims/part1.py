@@ -214,8 +214,14 @@ def _container_claims() -> list[Claim]:
 
 
 def _peak_g(variant: str, params: DropParams | None = None) -> float:
+    """The container's peak [g] over stage I, impact to the first lift-off (the whole
+    ``_T_PEAK`` if it never lifts off): the peak the paper speaks of, not a later strike."""
     p = concrete_fitted() if params is None else params
-    return simulate(p, t_end=_T_PEAK, variant=variant).peak_container_acceleration / G
+    r = simulate(p, t_end=_T_PEAK, variant=variant)
+    lift = next((e.t for e in r.events if e.kind == "lift"), None)
+    if lift is not None:
+        r = simulate(p, t_end=lift, variant=variant)
+    return r.peak_container_acceleration / G
 
 
 def _loss_bound(mu: float) -> float:
@@ -247,8 +253,9 @@ def mu_for_loss(share: float) -> float:
 
 def _impact_claims() -> list[Claim]:
     return [
-        Claim(id="concrete-peak-container", quantity="peak container acceleration, 2 m drop "
-              "on concrete, fitted set, consistent variant", printed=600.0, unit="g",
+        Claim(id="concrete-peak-container", quantity="peak container acceleration in stage I "
+              "(impact to first lift-off), 2 m drop on concrete, fitted set, consistent "
+              "variant", printed=600.0, unit="g",
               where='text of Fig. "theoryexp3concrete2" ("about 600 g")',
               compute=lambda: _peak_g("consistent"), rtol=0.1, chapter="concrete",
               statement="concrete-peak", variant="consistent",

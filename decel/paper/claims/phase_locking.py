@@ -31,6 +31,8 @@ import math
 
 import numpy as np
 
+from decel.contact.wall import WALL_ALTERNATIVES
+from decel.paper.claims.walls import WALL_LABELS
 from decel.paper.contours import panel_locking, panel_sweep
 from decel.paper.ledger import Claim, Reading
 from decel.paper.presets import CONTOUR_K_RANGE, CONTOUR_PANELS
@@ -59,18 +61,18 @@ K_READINGS = (
 _STILL_TOL = 1e-12  # relative travel [-] of z (of L0) below which the payload never moves
 
 
-def _ridge(name: str, variant: str, k_range=CONTOUR_K_RANGE) -> float:
-    m = panel_locking(name, variant=variant, k_range=k_range)
+def _ridge(name: str, variant: str, k_range=CONTOUR_K_RANGE, wall: str = "") -> float:
+    m = panel_locking(name, variant=variant, k_range=k_range, wall=wall)
     return float(np.max(np.abs(m["ridge_offset"])) * _MS)
 
 
-def _opposition(name: str, variant: str, k_range=CONTOUR_K_RANGE) -> float:
-    m = panel_locking(name, variant=variant, k_range=k_range)
+def _opposition(name: str, variant: str, k_range=CONTOUR_K_RANGE, wall: str = "") -> float:
+    m = panel_locking(name, variant=variant, k_range=k_range, wall=wall)
     return float(np.max(m["acceleration_correlation"]))
 
 
-def _protection(name: str, variant: str, k_range=CONTOUR_K_RANGE) -> float:
-    s = panel_sweep(name, variant=variant, k_range=k_range)
+def _protection(name: str, variant: str, k_range=CONTOUR_K_RANGE, wall: str = "") -> float:
+    s = panel_sweep(name, variant=variant, k_range=k_range, wall=wall)
     return float(np.max(s.peak_payload_acceleration / s.peak_container_acceleration))
 
 
@@ -100,8 +102,15 @@ def payload_still(name: str, variant: str) -> str:
 
 
 def _readings(quantity, name: str, variant: str) -> tuple[Reading, ...]:
-    return tuple(Reading(name=label, compute=lambda kr=kr: quantity(name, variant, kr))
-                 for label, kr in K_READINGS)
+    """The k-axis readings, then (consistent variant) the wall-law readings of
+    :data:`decel.paper.claims.walls.WALL_READINGS`, one sweep of the panel each."""
+    out = [Reading(name=label, compute=lambda kr=kr: quantity(name, variant, kr))
+           for label, kr in K_READINGS]
+    if variant == "consistent":
+        out += [Reading(name=WALL_LABELS[key],
+                        compute=lambda key=key: quantity(name, variant, CONTOUR_K_RANGE, key))
+                for key in WALL_ALTERNATIVES]
+    return tuple(out)
 
 
 def claims() -> list[Claim]:
