@@ -168,3 +168,109 @@ def test_sensitivity_varies_the_ground_s_damping():
     assert np.all(np.isfinite(s.total))
     with pytest.raises(ValueError, match="unknown"):
         sensitivity(p, {"ground_stiffness": (0.1, 1.0)}, n=16)
+
+
+# -- certificates on the dense envelope (issue 20, item 5) -------------------------------------
+def _mud_problem(**kw):
+    """Concrete and a soft, damped ground at 1 and 3 m: a design tuned on these corners can
+    strike on the grounds between them (less damping, still soft)."""
+    from decel.analysis.ground import Ground
+    from decel.exercises import design as ch
+
+    return Problem(base=ch.base(), variables=ch.BOUNDS, heights=(1.0, 3.0),
+                   grounds=(None, Ground(name="mud", stiffness_scale=0.1, damping=300.0)),
+                   **kw)
+
+
+def test_envelope_spans_heights_and_grounds_between_the_corners():
+    from decel.design import envelope
+
+    prob = _mud_problem()
+    env = envelope(prob, height_step=0.5, ground_steps=3)
+    heights = sorted({h for h, _ in env})
+    assert heights == [1.0, 1.5, 2.0, 2.5, 3.0]
+    grounds = [g for h, g in env if h == 1.0]
+    assert grounds[0] is None and grounds[-1] is prob.grounds[1] and len(grounds) == 5
+    # geometric in stiffness scale, linear in damping, from the base (1, 0) to the mud
+    mid = grounds[2]
+    assert mid.stiffness_scale == pytest.approx(math.sqrt(0.1))
+    assert mid.damping == pytest.approx(150.0)
+    with pytest.raises(ValueError, match="height_step"):
+        envelope(prob, height_step=0.0)
+
+
+def test_the_optimum_is_certified_on_the_dense_envelope():
+    from decel.design import certify, envelope
+
+    prob = _mud_problem()
+    d = optimize(prob, samples=256, seed=0)
+    # the first optimum struck between the corners: the envelope's worst scenarios joined
+    assert d.rounds == 2
+    added = d.scenarios[prob.n_scenarios:]
+    assert added and all(g is not None and g.name.startswith("base-mud") for _, g in added)
+    c = d.certificate
+    assert c.certified and c.strikes == 0 and c.failures == 0 and c.margin_mm > 0.0
+    assert c.scenarios == len(envelope(prob)) == 21 * 5
+    assert c.graze_time >= 2.0 * c.max_step
+    # an independent look at the worst scenario with a step four times finer
+    h, name = c.worst
+    ground = next(g for hh, g in envelope(prob) if hh == h and (g.name if g else "base") == name)
+    from decel.design.problem import dropped
+    r = decel.simulate(dropped(d.params, h, ground), t_end=prob.t_end, max_step=5e-6)
+    assert not any(e.kind == "wall" for e in r.events)
+    assert -largest_penetration(r) * 1e3 == pytest.approx(c.margin_mm, abs=1e-3)
+    # every Pareto point holds on the envelope too
+    dense = evaluate(prob, np.array([[pt.values[n] for n in prob.names] for pt in d.pareto]),
+                     scenarios=envelope(prob))
+    assert dense.clear.all()
+    # the first round's optimum: the corners accept it, the certificate does not
+    from decel.design.optimize import _search
+
+    first = _search(prob, 256, 0, True)[0]
+    row = np.array([[first[n] for n in prob.names]])
+    assert evaluate(prob, row).clear[0]
+    c1 = certify(prob, first)
+    assert not c1.certified and c1.failing_scenarios
+    assert all(g is not None and g.name.startswith("base-mud") for _, g in c1.failing_scenarios)
+
+
+def test_a_wall_margin_is_kept_on_the_envelope():
+    from dataclasses import replace
+
+    from decel.exercises import design as ch
+
+    prob = replace(ch.problem(), wall_margin=2e-3)
+    d = optimize(prob, samples=256, seed=0)
+    assert d.certificate.certified and d.certificate.margin_mm >= 2.0
+    free = optimize(ch.problem(), samples=256, seed=0)
+    assert free.certificate.margin_mm < 2.0  # the margin costs peak g: it is a constraint
+    assert d.peak_payload_g > free.peak_payload_g
+    with pytest.raises(ValueError, match=r"wall_margin \[m\]"):
+        replace(ch.problem(), wall_margin=1.0)
+
+
+def test_variable_margins_bracket_the_strike_boundary():
+    from decel.design import certify, envelope
+    from decel.exercises import design as ch
+
+    prob = ch.problem()
+    d = optimize(prob, samples=256, seed=0)
+    c = certify(prob, d.values, height_step=0.5, ground_steps=1, margins=True)
+    env = envelope(prob, height_step=0.5, ground_steps=1)
+    k = next(m for m in c.margins if m.name == "k")
+    assert k.down is not None and k.down < d.values["k"]
+    row = np.array([[d.values[n] for n in prob.names]])
+    at = row.copy()
+    at[0, prob.names.index("k")] = k.down
+    assert not evaluate(prob, at, scenarios=env).clear[0]  # the boundary's striking side
+    assert evaluate(prob, row, scenarios=env).clear[0]
+    assert k.down_fraction == pytest.approx(1.0 - k.down / d.values["k"])
+
+
+def test_a_box_whose_payload_starts_outside_is_not_a_design():
+    prob = Problem(base=decel.presets["energy-balance"], variables={"k": (1.0, 5000.0)})
+    with pytest.raises(NoFeasibleDesign) as err:
+        optimize(prob, samples=64)
+    msg = str(err.value)
+    assert "g_limit" not in msg and "outside its rattle space" in msg
+    assert err.value.best_values is None

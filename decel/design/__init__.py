@@ -4,8 +4,11 @@
   (spring stiffness, pretension, payload damping, shell thickness) and constraints (no wall
   strike, no bottoming out, a g limit);
 - :func:`optimize`: the robust optimum (global batched search, then refinement), its active
-  constraint and the Pareto front of peak g against rattle space, every point checked by
-  :func:`decel.simulate`;
+  constraint and the Pareto front of peak g against rattle space, the optimum certified on
+  the dense envelope of the scenarios;
+- :func:`certify`: a design re-simulated with bounded steps on that envelope (heights every
+  0.1 m, grounds between the listed ones), its margin to the wall [mm] and, on request,
+  each variable's margin to the strike boundary;
 - :func:`sensitivity`: Sobol' indices of the optimum's peak g to uncertain inputs, with
   bootstrap confidence intervals.
 
@@ -19,6 +22,7 @@ Examples
 ('k',)
 """
 
+from decel.design.certify import Certificate, VariableMargin, certify, envelope
 from decel.design.optimize import (
     Design,
     Evaluation,
@@ -32,4 +36,4 @@ from decel.design.sensitivity import Sensitivity, sensitivity
 
 __all__ = ["Problem", "VARIABLES", "OBJECTIVES", "scenario_drops", "optimize", "Design",
            "ParetoPoint", "evaluate", "Evaluation", "NoFeasibleDesign", "sensitivity",
-           "Sensitivity"]
+           "Sensitivity", "certify", "envelope", "Certificate", "VariableMargin"]

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from types import MappingProxyType
 
 import numpy as np
@@ -23,7 +23,8 @@ from scipy.stats import qmc
 
 from decel.analysis.phases import largest_penetration
 from decel.constants import G
-from decel.design.problem import Problem, scenario_drops
+from decel.design.certify import Certificate, certify, envelope
+from decel.design.problem import Problem, dropped, scenario_drops
 from decel.model.params import DropParams
 from decel.solvers.drop import SolverError, initial_state, simulate
 from decel.solvers.sweeps import sweep_points
@@ -35,6 +36,8 @@ ACTIVE_TOL = 0.02  # a constraint within this relative margin of its limit is ac
 _REFINE_FEV = 120  # designs the local refinement may evaluate [-]
 _PARETO_MAX = 25  # Pareto points checked by simulate (evenly spread along the front) [-]
 _LOG_SPAN = 10.0  # a variable whose bounds span more than this factor is searched in log [-]
+_ROUNDS = 4  # searches, each with the worst scenarios of the last certificate added [-]
+_ADD_PER_ROUND = 3  # failing envelope scenarios added to the problem per round [-]
 
 
 class NoFeasibleDesign(ValueError):
@@ -81,8 +84,10 @@ class Evaluation:
         Wall strikes summed over the scenarios [-].
     ok : numpy.ndarray
         Every scenario's drop succeeded (bool).
+    clear : numpy.ndarray
+        ``ok``, no strike, and the payload never below its rattle space (bool).
     feasible : numpy.ndarray
-        ``ok``, no strike, and the peak under the g limit (bool).
+        ``clear`` and the peak under the g limit (bool).
     """
 
     values: np.ndarray
@@ -90,10 +95,11 @@ class Evaluation:
     rattle: np.ndarray
     strikes: np.ndarray
     ok: np.ndarray
+    clear: np.ndarray
     feasible: np.ndarray
 
 
-def evaluate(problem: Problem, values: np.ndarray) -> Evaluation:
+def evaluate(problem: Problem, values: np.ndarray, *, scenarios=None) -> Evaluation:
     """Judge designs on every scenario of ``problem``, all drops in one batched call.
 
     Parameters
@@ -103,6 +109,9 @@ def evaluate(problem: Problem, values: np.ndarray) -> Evaluation:
     values : array_like
         Shape ``(n, n_variables)``: designs, columns in the order of ``problem.names``
         [their units].
+    scenarios : sequence of (float, Ground or None), optional
+        (drop height [m], ground) pairs to judge on instead of ``problem.scenarios()``
+        (e.g. a dense :func:`decel.design.envelope`).
 
     Returns
     -------
@@ -110,10 +119,12 @@ def evaluate(problem: Problem, values: np.ndarray) -> Evaluation:
         Robust peak, rattle space used, strikes and feasibility of each design.
     """
     values = np.atleast_2d(np.asarray(values, dtype=float))
-    n, ns = values.shape[0], problem.n_scenarios
+    scen = problem.scenarios() if scenarios is None else tuple(scenarios)
+    n, ns = values.shape[0], len(scen)
     drops = []
     for row in values:
-        drops += scenario_drops(problem, problem.design(dict(zip(problem.names, row))))
+        design = problem.guarded(problem.design(dict(zip(problem.names, row))))
+        drops += [dropped(design, height, ground) for height, ground in scen]
     # a design whose payload would start inside the wall (its equilibrium outside the rattle
     # space: simulate refuses such a drop) is not run, and not feasible
     starts = np.array([not d.payload or abs(initial_state(d)[2]) < d.clearance for d in drops])
@@ -136,11 +147,12 @@ def evaluate(problem: Problem, values: np.ndarray) -> Evaluation:
     # no strike, and the payload never below the rattle space (a grazing crossing can fall
     # between two steps' guard checks and raise no event)
     clearance = np.array([d.clearance for d in drops]).reshape(shape).min(axis=1)
-    feasible = ok & (strikes == 0) & (rattle_max < clearance)
+    clear = ok & (strikes == 0) & (rattle_max < clearance)
+    feasible = clear.copy()
     if problem.g_limit is not None:
         feasible &= peak_g <= problem.g_limit
     return Evaluation(values=values, peak_g=peak_g, rattle=rattle_max, strikes=strikes,
-                      ok=ok, feasible=feasible)
+                      ok=ok, clear=clear, feasible=feasible)
 
 
 @dataclass(frozen=True)
@@ -184,11 +196,20 @@ class Design:
         ``"none"``.
     pareto : tuple of ParetoPoint
         Feasible designs no other feasible design beats in both peak g and rattle space,
-        by increasing rattle space, each checked by :func:`decel.simulate`.
+        by increasing rattle space, each judged on the dense envelope of the scenarios.
     evaluated : int
-        Designs judged (global stage and refinement) [-].
+        Designs judged (global stages and refinements of every round) [-].
     feasible : int
-        Feasible designs among them [-].
+        Feasible designs among those of the last round [-].
+    certificate : Certificate
+        The optimum re-simulated with bounded steps on the dense envelope of the problem's
+        scenarios (:func:`decel.design.certify`): its margin to the wall [mm], worst
+        scenario and peak; ``certificate.certified`` is True.
+    rounds : int
+        Searches run [-]: 1 if the first optimum held on the envelope, more if the
+        envelope's worst scenarios had to be added (at most 4).
+    scenarios : tuple of (float, Ground or None)
+        The scenarios of the last search: the problem's, then the added ones.
     """
 
     params: DropParams
@@ -199,6 +220,9 @@ class Design:
     pareto: tuple[ParetoPoint, ...]
     evaluated: int
     feasible: int
+    certificate: Certificate
+    rounds: int
+    scenarios: tuple
 
 
 class _Box:
@@ -258,7 +282,7 @@ def _active(problem: Problem, values: Mapping[str, float], peak: float,
             penetration: float) -> str:
     # the wall's margin: how far the payload stays from its walls (the floor raised by the
     # deflection in contact), over the rattle space
-    margins = {"wall": -penetration / problem.design(values).clearance}
+    margins = {"wall": -penetration / problem.guarded(problem.design(values)).clearance}
     if problem.g_limit is not None:
         margins["g_limit"] = (problem.g_limit - peak) / problem.g_limit
     for name, (lo, hi) in problem.bounds.items():
@@ -278,10 +302,14 @@ def optimize(problem: Problem, *, samples: int = 2048, seed: int = 0,
     The global stage judges ``samples`` scrambled Sobol designs over the variables' box
     (in log where a range spans more than a factor 10), all scenarios of all of them in one
     batched :func:`decel.sweep_points` call; the best feasible one starts a Nelder-Mead
-    refinement (infeasible designs cost infinity, so it stays feasible). The optimum and the
-    Pareto front (robust peak g against rattle space used, feasible designs only) are then
-    checked drop by drop with :func:`decel.simulate`; a design that fails the check is left
-    out.
+    refinement (infeasible designs cost infinity, so it stays feasible). The optimum is
+    checked drop by drop with :func:`decel.simulate` and then **certified**
+    (:func:`decel.design.certify`): re-simulated with bounded steps on the dense envelope of
+    the scenarios (heights every 0.1 m, grounds between the listed ones). If it strikes,
+    grazes or misses the limits anywhere there, the worst (up to three) scenarios of the
+    envelope join the problem and the search runs again, up to four rounds. The Pareto front
+    (robust peak g against rattle space used, feasible designs only) is judged on the dense
+    envelope too; a point that fails there is left out.
 
     Parameters
     ----------
@@ -302,9 +330,12 @@ def optimize(problem: Problem, *, samples: int = 2048, seed: int = 0,
     Raises
     ------
     NoFeasibleDesign
-        A ``ValueError``: no sampled design is feasible. The message (and the attributes
-        ``best_peak_g`` [g], ``best_values``) gives the best reachable robust peak and its
-        design, or says that every design strikes the wall or fails (the attributes None).
+        A ``ValueError``: no sampled design is feasible (designs whose payload would start
+        outside its rattle space count as failures), or none holds on the dense envelope
+        within four rounds. The message (and the attributes ``best_peak_g`` [g],
+        ``best_values``) gives the best reachable robust peak and its design when only the
+        g limit is missed, or says that every design strikes the wall or fails (the
+        attributes None).
 
     Examples
     --------
@@ -321,23 +352,45 @@ def optimize(problem: Problem, *, samples: int = 2048, seed: int = 0,
     samples = int(samples)
     if samples < 8:
         raise ValueError(f"samples = {samples}: need at least 8")
+    evaluated, rounds = 0, 0
+    current = problem
+    for _ in range(_ROUNDS):
+        rounds += 1
+        best, peak, rattle, pen, all_ev, n = _search(current, samples, seed, refine)
+        evaluated += n
+        cert = certify(problem, best)
+        if cert.certified:
+            break
+        # the worst scenarios of the envelope join the problem, and the search runs again
+        current = replace(current, extra_scenarios=current.extra_scenarios
+                          + cert.failing_scenarios[:_ADD_PER_ROUND])
+    else:
+        raise NoFeasibleDesign(
+            f"no design found that holds on the dense envelope of the scenarios after "
+            f"{_ROUNDS} rounds (the last fails at {len(cert.failing_scenarios)} scenarios, "
+            f"e.g. H = {cert.failing_scenarios[0][0]:g} m on "
+            f"{cert.failing_scenarios[0][1].name if cert.failing_scenarios[0][1] else 'the base'}"
+            "); widen the bounds or give the payload more rattle space")
+    pareto = _certified_front(problem, all_ev)
+    return Design(params=problem.design(best), values=MappingProxyType(best),
+                  peak_payload_g=peak, rattle_used=rattle,
+                  active_constraint=_active(problem, best, peak, pen),
+                  pareto=pareto, evaluated=evaluated,
+                  feasible=int(np.count_nonzero(all_ev.feasible)), certificate=cert,
+                  rounds=rounds, scenarios=current.scenarios())
+
+
+def _search(problem: Problem, samples: int, seed: int, refine: bool):
+    """The global Sobol stage and the local refinement on ``problem``'s own scenarios:
+    (best values, its robust peak [g], rattle used [m], largest penetration [m], every
+    evaluation, designs judged)."""
     box = _Box(problem)
     unit = qmc.Sobol(d=len(problem.names), scramble=True, seed=seed).random(samples)
     ev = evaluate(problem, box.values(unit))
     evaluated = samples
     key = ev.peak_g if problem.objective == "peak" else ev.rattle
     if not ev.feasible.any():
-        judged = ev.ok & (ev.strikes == 0)
-        if judged.any():
-            i = int(np.argmin(np.where(judged, ev.peak_g, np.inf)))
-            best = dict(zip(problem.names, ev.values[i].tolist()))
-            raise NoFeasibleDesign(f"g_limit [g] = {problem.g_limit!r}: no design in the "
-                                   f"bounds meets it; the best reachable robust peak is "
-                                   f"{ev.peak_g[i]:.4g} g, at {best}",
-                                   best_peak_g=float(ev.peak_g[i]), best_values=best)
-        raise NoFeasibleDesign("variables: every sampled design lets the payload strike the "
-                               "wall or makes a drop fail; widen the bounds (or the rattle "
-                               "space)")
+        _infeasible(problem, ev)
     i0 = int(np.argmin(np.where(ev.feasible, key, np.inf)))
     best_u, best_val = box.unit(ev.values[i0]), float(key[i0])
     extra = []
@@ -363,22 +416,43 @@ def optimize(problem: Problem, *, samples: int = 2048, seed: int = 0,
         if checked is None:
             raise SolverError(f"the best design {best} fails when checked by simulate")
     peak, rattle, pen = checked
-    all_ev = _concat([ev, *extra])
+    return best, peak, rattle, pen, _concat([ev, *extra]), evaluated
+
+
+def _certified_front(problem: Problem, all_ev: Evaluation) -> tuple[ParetoPoint, ...]:
+    """The Pareto front of ``all_ev``, each point judged on the dense envelope (batched
+    drops of the compiled engine); points that strike, graze or miss the g limit there are
+    left out."""
     front = _pareto(all_ev)
     if front.size > _PARETO_MAX:
         front = front[np.linspace(0, front.size - 1, _PARETO_MAX).round().astype(int)]
-    pareto = []
-    for i in front:
-        vals = dict(zip(problem.names, all_ev.values[i].tolist()))
-        c = _check(problem, vals)
-        if c is not None:
-            pareto.append(ParetoPoint(values=MappingProxyType(vals), peak_payload_g=c[0],
-                                      rattle_used=c[1]))
-    return Design(params=problem.design(best), values=MappingProxyType(best),
-                  peak_payload_g=peak, rattle_used=rattle,
-                  active_constraint=_active(problem, best, peak, pen),
-                  pareto=tuple(pareto), evaluated=evaluated,
-                  feasible=int(np.count_nonzero(all_ev.feasible)))
+    if front.size == 0:
+        return ()
+    dense = evaluate(problem, all_ev.values[front], scenarios=envelope(problem))
+    return tuple(ParetoPoint(values=MappingProxyType(dict(zip(problem.names, dense.values[k]
+                                                               .tolist()))),
+                             peak_payload_g=float(dense.peak_g[k]),
+                             rattle_used=float(dense.rattle[k]))
+                 for k in range(front.size) if dense.feasible[k])
+
+
+def _infeasible(problem: Problem, ev: Evaluation) -> None:
+    """Raise NoFeasibleDesign saying why no sampled design is feasible."""
+    if problem.g_limit is not None and ev.clear.any():
+        i = int(np.argmin(np.where(ev.clear, ev.peak_g, np.inf)))
+        best = dict(zip(problem.names, ev.values[i].tolist()))
+        raise NoFeasibleDesign(f"g_limit [g] = {problem.g_limit!r}: no design in the "
+                               f"bounds meets it; the best reachable robust peak is "
+                               f"{ev.peak_g[i]:.4g} g, at {best}",
+                               best_peak_g=float(ev.peak_g[i]), best_values=best)
+    n, started = ev.ok.size, int(np.count_nonzero(ev.ok))
+    raise NoFeasibleDesign(
+        f"variables: none of the {n} sampled designs is feasible ({n - started} fail or "
+        f"would start with the payload outside its rattle space, the other {started} let "
+        "the payload strike or graze the wall"
+        + (f" or come within wall_margin = {problem.wall_margin:g} m of it"
+           if problem.wall_margin else "")
+        + "); widen the bounds, or give the payload more rattle space")
 
 
 def _simplex(u: np.ndarray) -> np.ndarray:
@@ -391,4 +465,5 @@ def _simplex(u: np.ndarray) -> np.ndarray:
 
 def _concat(evs: list[Evaluation]) -> Evaluation:
     return Evaluation(*(np.concatenate([getattr(e, f) for e in evs]) for f in
-                        ("values", "peak_g", "rattle", "strikes", "ok", "feasible")))
+                        ("values", "peak_g", "rattle", "strikes", "ok", "clear",
+                         "feasible")))

@@ -77,6 +77,13 @@ class Problem:
     contact_law : str, optional
         How the thickness ``"h"`` sets the contact (:data:`CONTACT_LAWS`): ``"printed"``
         (default, the paper's law) or ``"elastic"`` (the elastic shell's curve).
+    wall_margin : float, optional
+        Distance to the wall the payload must keep in every scenario [m], >= 0 and below
+        the base's rattle space; default 0 (it must only not touch it).
+    extra_scenarios : tuple of (float, Ground or None), optional
+        Scenarios judged beside the product of ``heights`` and ``grounds``: (drop height
+        [m], ground) pairs; default none. :func:`decel.design.optimize` adds the worst
+        scenarios its certificate finds on the dense envelope here.
 
     Raises
     ------
@@ -103,6 +110,8 @@ class Problem:
     t_end: float = 0.3
     shell: Mapping[str, float] | None = None
     contact_law: str = "printed"
+    wall_margin: float = 0.0
+    extra_scenarios: tuple[tuple[float, Ground | None], ...] = ()
     _bounds: Mapping[str, tuple[float, float]] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -148,6 +157,22 @@ class Problem:
         elif self.objective == "rattle":
             raise ValueError("g_limit [g]: the 'rattle' objective needs a g limit")
         object.__setattr__(self, "t_end", v.positive("t_end", self.t_end, "s"))
+        object.__setattr__(self, "wall_margin",
+                           v.nonnegative("wall_margin", self.wall_margin, "m"))
+        if self.wall_margin >= self.base.clearance:
+            raise ValueError(f"wall_margin [m] = {self.wall_margin!r}: must be below the "
+                             f"base's rattle space {self.base.clearance:.6g} m")
+        extra = []
+        for pair in self.extra_scenarios:
+            try:
+                height, ground = pair
+            except (TypeError, ValueError):
+                raise ValueError(f"extra_scenarios: {pair!r} must be a (height [m], ground) "
+                                 "pair") from None
+            if not (ground is None or isinstance(ground, Ground)):
+                raise ValueError(f"extra_scenarios: ground {ground!r} must be a Ground or None")
+            extra.append((v.positive("extra_scenarios height", height, "m"), ground))
+        object.__setattr__(self, "extra_scenarios", tuple(extra))
         v.choice("contact_law", self.contact_law, CONTACT_LAWS)
         if self.contact_law == "elastic" and "h" not in bounds:
             raise ValueError("contact_law = 'elastic': sets the contact from the shell's "
@@ -176,8 +201,8 @@ class Problem:
 
     @property
     def n_scenarios(self) -> int:
-        """Number of scenarios: drop heights times grounds [-]."""
-        return len(self.heights) * len(self.grounds)
+        """Number of scenarios: drop heights times grounds, plus the extra ones [-]."""
+        return len(self.heights) * len(self.grounds) + len(self.extra_scenarios)
 
     def design(self, values: Mapping[str, float]) -> DropParams:
         """The base with the design variables set (the base's own ``V0``).
@@ -212,9 +237,29 @@ class Problem:
                                h_wall=x)
         return self.base.replace(**changes)
 
+    def guarded(self, params: DropParams) -> DropParams:
+        """``params`` with the payload fattened by ``wall_margin`` on each side [m]: the
+        drop the search and the certificate judge, so that "the fattened payload strikes"
+        is exactly "the payload comes within ``wall_margin`` of the wall" (a design that
+        keeps the margin never touches the guard, so its motion is the real one).
+
+        Parameters
+        ----------
+        params : DropParams
+            A designed drop.
+
+        Returns
+        -------
+        DropParams
+            ``params`` with ``payload_height + 2 wall_margin`` (itself if the margin is 0).
+        """
+        if self.wall_margin == 0.0:
+            return params
+        return params.replace(payload_height=params.payload_height + 2.0 * self.wall_margin)
+
     def scenarios(self) -> tuple[tuple[float, Ground | None], ...]:
-        """Every (drop height [m], ground) pair, heights outermost."""
-        return tuple((h, g) for h in self.heights for g in self.grounds)
+        """Every (drop height [m], ground) pair, heights outermost, then the extra ones."""
+        return tuple((h, g) for h in self.heights for g in self.grounds) + self.extra_scenarios
 
 
 def dropped(params: DropParams, height: float, ground: Ground | None = None) -> DropParams:
@@ -251,6 +296,9 @@ def scenario_drops(problem: Problem, design: DropParams) -> list[DropParams]:
     Returns
     -------
     list of DropParams
-        ``design`` on each scenario's ground, at its impact speed ``sqrt(2 g H)`` [m/s].
+        ``design`` on each scenario's ground, at its impact speed ``sqrt(2 g H)`` [m/s]
+        (with the payload fattened by the problem's ``wall_margin``,
+        :meth:`Problem.guarded`).
     """
-    return [dropped(design, height, ground) for height, ground in problem.scenarios()]
+    return [dropped(problem.guarded(design), height, ground)
+            for height, ground in problem.scenarios()]
