@@ -16,7 +16,8 @@ Q + P)`` with ``F_Z`` the ground and air forces on the container, ``P = f(z) - a
 W_int`` the internal force on the payload, ``Q = -m g + W_gnd`` its external one (walls:
 penalty ``k_wall d + c d d'``, with ``c = c_wall`` for the law ``"hunt-crossley"`` and
 ``c = chi k_wall / v_in`` for ``"restitution"``, ``v_in`` the strike's impact speed and
-``chi`` from the closed form of :func:`restitution_chi`); the ground only pushes (``release``/``regrip``).
+``chi`` from the closed form of :func:`restitution_chi`); the ground only pushes
+(``release``/``regrip``).
 ``"paper"``: ``Mq = diag(M, M+m)``, ``G = (F_Z - f(z), -m g + f(z) - alpha z')``.
 """
 
