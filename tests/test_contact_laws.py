@@ -187,3 +187,41 @@ def test_a_sweep_over_the_restitution_reproduces_single_drops():
         r = decel.simulate(p.replace(wall_restitution=e), t_end=0.3)
         assert s.peak_payload_acceleration[i] == pytest.approx(r.peak_payload_acceleration,
                                                                rel=1e-9)
+
+
+def test_damping_factor_is_the_strikes_first_integral():
+    """decel's damping factor against the oracle's own root of the first integral and a
+    direct integration of the scaled strike."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from oracle import restitution_chi
+
+    from decel.contact.wall import damping_factor, free_strike_restitution
+
+    for e in (0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9, 0.99):
+        chi = damping_factor(e)
+        assert chi == pytest.approx(restitution_chi(e), rel=1e-9)
+        assert free_strike_restitution(chi) == pytest.approx(e, abs=1e-8)
+        assert chi * e < 1.0  # the force stays compressive on the rebound
+
+
+def test_strike_peaks_follow_the_free_strike_estimate():
+    """In a whole drop the payload's strike peak is v_in sqrt(k / m) f(e): sqrt(k) per
+    stiffness, rising as the restitution falls; and the book's Hunt-Crossley wall is the
+    restitution law at its own restitution for that strike's speed."""
+    from decel.analysis.strikes import book_wall_point, strike_map
+    from decel.contact.wall import free_strike_peak
+
+    p = decel.presets["concrete-2m"]
+    sm = strike_map(p, restitutions=[0.2, 0.5, 0.8], stiffnesses=[1e5, 1e6, 1e7])
+    assert np.all(sm.strike_speed > 0.0)
+    np.testing.assert_allclose(sm.peak_g, sm.estimate_g, rtol=0.03)
+    assert np.all(np.diff(sm.peak_g, axis=1) < 0.0)  # lossier: harder
+    ratio = sm.peak_g[2] / sm.peak_g[0]
+    np.testing.assert_allclose(ratio, 10.0, rtol=0.03)  # sqrt(100)
+    assert free_strike_peak(0.2) > free_strike_peak(0.5) > 1.0 > free_strike_peak(0.8)
+    e_book, g_book = book_wall_point(p)
+    same = strike_map(p, restitutions=[e_book], stiffnesses=[1e6])
+    assert same.peak_g[0, 0] == pytest.approx(g_book, rel=2e-3)

@@ -31,13 +31,15 @@ from dataclasses import replace
 from functools import lru_cache
 from types import MappingProxyType
 
+import numpy as np
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from decel import _validate as v
 
 __all__ = ["damping_factor", "free_strike_restitution", "lankarani_nikravesh",
-           "RESTITUTION_RANGE", "BOOK_WALL", "book_wall", "WALL_ALTERNATIVES"]
+           "RESTITUTION_RANGE", "BOOK_WALL", "book_wall", "WALL_ALTERNATIVES",
+           "free_strike_peak"]
 
 #: the restitutions the law is set up for [-] (below 0.05 the damping grows without bound)
 RESTITUTION_RANGE = (0.05, 1.0)
@@ -93,6 +95,50 @@ def free_strike_restitution(chi: float) -> float:
     if sol.t_events[0].size == 0:
         return 0.0  # the wall kept the payload (no rebound within 50 time units)
     return float(-sol.y_events[0][0][1])
+
+
+@lru_cache(maxsize=256)
+def free_strike_peak(restitution: float) -> float:
+    """Peak force of a free strike on the ``"restitution"`` law, over ``v_in sqrt(k m)`` [-].
+
+    In the scaled strike ``x'' = -x (1 + chi x')`` the force is ``x (1 + chi x')``; a strike
+    of a mass ``m`` [kg] at ``v_in`` [m/s] on stiffness ``k`` [N/m] peaks at
+    ``v_in sqrt(k m)`` times this factor, so its peak acceleration is
+    ``v_in sqrt(k / m)`` times it. A lossier wall stops the payload in a shorter depth, and
+    its damping force peaks early: the factor rises as the restitution falls (1 at e = 1,
+    about 1.03 at 0.5, 1.42 at 0.2).
+
+    Parameters
+    ----------
+    restitution : float
+        Coefficient of restitution ``e`` [-], in [0.05, 1].
+
+    Returns
+    -------
+    float
+        ``max x (1 + chi x')`` over the strike [-].
+
+    Examples
+    --------
+    >>> free_strike_peak(1.0)
+    1.0
+    """
+    chi = damping_factor(restitution)
+    if chi == 0.0:
+        return 1.0
+
+    def rhs(t, y):
+        return [y[1], -y[0] * (1.0 + chi * y[1])]
+
+    def back(t, y):
+        return y[0]
+
+    back.terminal, back.direction = True, -1.0
+    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], events=back, rtol=1e-10, atol=1e-12,
+                    dense_output=True, max_step=0.01)
+    t = np.linspace(0.0, sol.t[-1], 20001)
+    x, u = sol.sol(t)
+    return float(np.max(x * (1.0 + chi * u)))
 
 
 @lru_cache(maxsize=4096)

@@ -41,7 +41,8 @@ from decel.solvers.drop import DropResult
 
 __all__ = ["R_PERP", "rattle_space", "IMPACT_SPAN", "TIMELINE_SPAN", "PHASE_COLOURS",
            "CHANNEL_COLOURS", "cycle_phases",
-           "plot_impact", "plot_timeline", "plot_dissipation", "plot_complete"]
+           "plot_impact", "plot_timeline", "plot_dissipation", "plot_complete",
+           "plot_strike_map"]
 
 R_PERP = 0.16  # equatorial (horizontal) outer radius of the container, 2 R_perp = 0.32 m [m]
 IMPACT_SPAN = 0.12  # time span of Fig. "theoryexp3concrete" (not printed) [s]
@@ -384,4 +385,57 @@ def plot_complete(results: Mapping[str, DropResult]) -> Figure:
     label(ax, "t", "container height Z", xunit="s", yunit="mm")
     st.legend(ax)
     ax.grid(alpha=0.3)
+    return fig
+
+
+_STRIKE_COLOURS = ("#0b5394", "#b45f06", "#38761d", "#741b47")  # one per contact stiffness
+
+
+def plot_strike_map(sm, *, book: tuple[float, float] | None = None) -> Figure:
+    """The payload's peak [g] against the wall's restitution [-], one line per contact
+    stiffness, with the free-strike estimate ``v_in sqrt(k / m) f(e)`` dashed beside each
+    (log y axis) and, if given, the book's earlier wall law as a star.
+
+    Parameters
+    ----------
+    sm : decel.analysis.strikes.StrikeMap
+        The strike map (:func:`decel.analysis.strikes.strike_map`), at most four
+        stiffnesses.
+    book : (float, float) or None, optional
+        ``(restitution [-], peak [g])`` of the same drop on the book's earlier
+        Hunt-Crossley wall (its restitution at the strike's speed), drawn as a star (None:
+        not drawn).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes: peak payload acceleration [g] against restitution [-].
+
+    Examples
+    --------
+    >>> import decel
+    >>> from decel.analysis.strikes import strike_map
+    >>> sm = strike_map(decel.presets["concrete-2m"], restitutions=[0.3, 0.6],
+    ...                 stiffnesses=[1e6])
+    >>> len(plot_strike_map(sm).axes[0].lines)
+    2
+    """
+    if sm.stiffness.size > len(_STRIKE_COLOURS):
+        raise ValueError(f"sm: {sm.stiffness.size} stiffnesses; at most "
+                         f"{len(_STRIKE_COLOURS)} can be drawn")
+    fig, ax = figure(1, 1, height=4.4)
+    for i, k in enumerate(sm.stiffness):
+        c = _STRIKE_COLOURS[i]
+        ax.plot(sm.restitution, sm.peak_g[i], "o-", color=c, ms=4,
+                label=f"k_wall = {k:.0e} N/m")
+        ax.plot(sm.restitution, sm.estimate_g[i], "--", color="k", lw=0.9,
+                label="free-strike estimate" if i == 0 else None)
+    if book is not None:
+        ax.plot([book[0]], [book[1]], "*", color="k", ms=11,
+                label=f"book's earlier wall (Hunt-Crossley): {book[1]:.0f} g")
+    ax.set_yscale("log")
+    label(ax, "restitution of the wall e", "peak payload acceleration", xunit="-",
+          yunit="g")
+    st.legend(ax, ncols=2, loc="upper center", bbox_to_anchor=(0.5, -0.16))
+    ax.grid(alpha=0.3, which="both")
     return fig
