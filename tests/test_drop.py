@@ -25,8 +25,8 @@ from decel.model.equations import N_STATE, VARIANTS, forces, rhs
 from decel.model.params import UNITS, DropParams
 from decel.solvers.drop import DropResult, simulate
 
-# restitution 1 (and c_wall = 0): the payload-wall contact is then elastic (its k_wall d^2/2 is
-# stored)
+# c_wall = 0 (and restitution 1): the payload-wall contact is then elastic (its k_wall d^2/2
+# is stored)
 NO_DISSIPATION = dict(A=0.0, B=0.0, Delta=0.0, Ba=0.0, alpha=0.0, delta=0.0, c_wall=0.0,
                       wall_restitution=1.0)
 
@@ -579,8 +579,16 @@ def test_the_paper_variant_pulls_as_printed():
 
 
 def test_wall_strike_is_a_penalty_impact():
-    """An undamped wall (restitution 1) is elastic: the payload leaves it as fast as it came."""
-    p = decel.presets["energy-balance"].replace(wall_restitution=1.0, alpha=0.0, delta=0.0)
+    """An undamped wall is elastic: the payload leaves it as fast as it came (the book's law
+    with c_wall = 0, and the restitution law at e = 1)."""
+    for p in (decel.presets["energy-balance"].replace(c_wall=0.0, alpha=0.0, delta=0.0),
+              decel.presets["energy-balance"].replace(wall_law="restitution",
+                                                      wall_restitution=1.0, alpha=0.0,
+                                                      delta=0.0)):
+        _elastic_strike(p)
+
+
+def _elastic_strike(p):
     r = simulate(p, t_end=0.05, rtol=1e-10)
     on = [e for e in r.events if e.kind == "wall"][0]
     off = [e for e in r.events if e.kind == "wall-off" and e.t > on.t][0]

@@ -30,6 +30,7 @@ import numpy as np
 from decel.analysis.ground import Ground
 from decel.analysis.phases import largest_penetration
 from decel.constants import G
+from decel.design.evaluation import evaluate
 from decel.design.problem import Problem, dropped
 from decel.solvers.drop import SolverError, simulate
 
@@ -306,8 +307,6 @@ def variable_margins(problem: Problem, values: Mapping[str, float],
     tuple of VariableMargin
         One per variable, in the order of ``problem.names``.
     """
-    from decel.design.optimize import evaluate  # optimize imports this module
-
     scen = envelope(problem) if scenarios is None else tuple(scenarios)
     names = problem.names
     x0 = np.array([float(values[n]) for n in names])

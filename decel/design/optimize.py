@@ -24,10 +24,10 @@ from scipy.stats import qmc
 from decel.analysis.phases import largest_penetration
 from decel.constants import G
 from decel.design.certify import Certificate, certify, envelope
-from decel.design.problem import Problem, dropped, scenario_drops
+from decel.design.evaluation import Evaluation, concat, evaluate
+from decel.design.problem import Problem, scenario_drops
 from decel.model.params import DropParams
-from decel.solvers.drop import SolverError, initial_state, simulate
-from decel.solvers.sweeps import sweep_points
+from decel.solvers.drop import SolverError, simulate
 
 __all__ = ["optimize", "Design", "ParetoPoint", "evaluate", "Evaluation", "NoFeasibleDesign",
            "ACTIVE_TOL"]
@@ -66,93 +66,6 @@ class NoFeasibleDesign(ValueError):
         super().__init__(message)
         self.best_peak_g = best_peak_g
         self.best_values = best_values
-
-
-@dataclass(frozen=True)
-class Evaluation:
-    """Designs judged on every scenario (arrays over designs).
-
-    Attributes
-    ----------
-    values : numpy.ndarray
-        Shape ``(n, n_variables)``: the design variables [their units].
-    peak_g : numpy.ndarray
-        Robust peak payload acceleration [g].
-    rattle : numpy.ndarray
-        Rattle space used [m].
-    strikes : numpy.ndarray
-        Wall strikes summed over the scenarios [-].
-    ok : numpy.ndarray
-        Every scenario's drop succeeded (bool).
-    clear : numpy.ndarray
-        ``ok``, no strike, and the payload never below its rattle space (bool).
-    feasible : numpy.ndarray
-        ``clear`` and the peak under the g limit (bool).
-    """
-
-    values: np.ndarray
-    peak_g: np.ndarray
-    rattle: np.ndarray
-    strikes: np.ndarray
-    ok: np.ndarray
-    clear: np.ndarray
-    feasible: np.ndarray
-
-
-def evaluate(problem: Problem, values: np.ndarray, *, scenarios=None) -> Evaluation:
-    """Judge designs on every scenario of ``problem``, all drops in one batched call.
-
-    Parameters
-    ----------
-    problem : Problem
-        The design problem.
-    values : array_like
-        Shape ``(n, n_variables)``: designs, columns in the order of ``problem.names``
-        [their units].
-    scenarios : sequence of (float, Ground or None), optional
-        (drop height [m], ground) pairs to judge on instead of ``problem.scenarios()``
-        (e.g. a dense :func:`decel.design.envelope`).
-
-    Returns
-    -------
-    Evaluation
-        Robust peak, rattle space used, strikes and feasibility of each design.
-    """
-    values = np.atleast_2d(np.asarray(values, dtype=float))
-    scen = problem.scenarios() if scenarios is None else tuple(scenarios)
-    n, ns = values.shape[0], len(scen)
-    drops = []
-    for row in values:
-        design = problem.guarded(problem.design(dict(zip(problem.names, row))))
-        drops += [dropped(design, height, ground) for height, ground in scen]
-    # a design whose payload would start inside the wall (its equilibrium outside the rattle
-    # space: simulate refuses such a drop) is not run, and not feasible
-    starts = np.array([not d.payload or abs(initial_state(d)[2]) < d.clearance for d in drops])
-    status = np.full(len(drops), "inadmissible start", dtype=object)
-    peak, lowest, struck = (np.full(len(drops), np.nan) for _ in range(3))
-    if starts.any():
-        s = sweep_points([d for d, ok in zip(drops, starts) if ok], t_end=problem.t_end)
-        status[starts] = np.asarray(s.status)
-        peak[starts] = np.asarray(s.peak_payload_acceleration) / G
-        lowest[starts] = np.asarray(s.lowest_z)
-        struck[starts] = np.asarray(s.wall_strikes)
-    shape = (n, ns)
-    status = status.reshape(shape)
-    ok = np.all(status == "success", axis=1)
-    peak = peak.reshape(shape)
-    rattle = (-lowest).reshape(shape)
-    strikes = np.where(np.isnan(struck), 0.0, struck).reshape(shape).sum(axis=1)
-    peak_g = np.where(ok, np.max(np.where(status == "success", peak, np.inf), axis=1), np.inf)
-    rattle_max = np.where(ok, np.max(rattle, axis=1), np.inf)
-    # no strike, and the payload never below the rattle space (a grazing crossing can fall
-    # between two steps' guard checks and raise no event)
-    clearance = np.array([d.clearance for d in drops]).reshape(shape).min(axis=1)
-    clear = ok & (strikes == 0) & (rattle_max < clearance)
-    feasible = clear.copy()
-    if problem.g_limit is not None:
-        feasible &= peak_g <= problem.g_limit
-    return Evaluation(values=values, peak_g=peak_g, rattle=rattle_max, strikes=strikes,
-                      ok=ok, clear=clear, feasible=feasible)
 
 
 @dataclass(frozen=True)
@@ -416,7 +329,7 @@ def _search(problem: Problem, samples: int, seed: int, refine: bool):
         if checked is None:
             raise SolverError(f"the best design {best} fails when checked by simulate")
     peak, rattle, pen = checked
-    return best, peak, rattle, pen, _concat([ev, *extra]), evaluated
+    return best, peak, rattle, pen, concat([ev, *extra]), evaluated
 
 
 def _certified_front(problem: Problem, all_ev: Evaluation) -> tuple[ParetoPoint, ...]:
@@ -461,9 +374,3 @@ def _simplex(u: np.ndarray) -> np.ndarray:
     for i in range(u.size):
         out[i + 1, i] = u[i] + step if u[i] + step <= 1.0 else u[i] - step
     return out
-
-
-def _concat(evs: list[Evaluation]) -> Evaluation:
-    return Evaluation(*(np.concatenate([getattr(e, f) for e in evs]) for f in
-                        ("values", "peak_g", "rattle", "strikes", "ok", "clear",
-                         "feasible")))

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from decel import chapters
 from decel.paper.claims import LEDGER as claims
+from decel.paper.claims.walls import WALL_LABELS
 from decel.paper.ledger import (
     BASES,
     STATUSES,
@@ -25,7 +26,8 @@ from decel.paper.ledger import (
 )
 
 __all__ = ["ClaimsTable", "claims_table", "StatementsTable", "statements_table",
-           "format_value", "format_with_unit", "STATUS_MARK"]
+           "format_value", "format_with_unit", "STATUS_MARK", "WallChangeTable", "WallChangeRow",
+           "wall_change_table", "RESTITUTION_READING"]
 
 STATUS_MARK = {s: s for s in STATUSES}
 _COLOURS = {
@@ -360,3 +362,126 @@ def statements_table(results: Sequence[ClaimResult] | None = None, *, brief: boo
 
         results = claims.evaluate()
     return StatementsTable(tuple(statements(list(results))), brief=bool(brief))
+
+
+#: the reading of a wall from a measurable restitution, 0.5 at the book's stiffness (the
+#: "after" of a change of wall law; the "before" is the computed value on the book's wall)
+RESTITUTION_READING = WALL_LABELS["restitution 0.5"]
+
+
+@dataclass(frozen=True)
+class WallChangeRow:
+    """One claim on the book's wall and on a wall from a measurable restitution.
+
+    Attributes
+    ----------
+    id, unit : str
+        The claim and the unit of its values.
+    printed, before, after : float
+        The printed value, the value on the book's Hunt-Crossley wall (the default) and on
+        a wall from restitution 0.5 at the same stiffness [``unit``].
+    agreed_before, agrees_after : bool
+        Whether each value meets the claim's criterion.
+    """
+
+    id: str
+    unit: str
+    printed: float
+    before: float
+    after: float
+    agreed_before: bool
+    agrees_after: bool
+
+
+@dataclass(frozen=True)
+class WallChangeTable:
+    """Claims of one chapter on the book's wall and on a wall from restitution 0.5
+    (``_repr_html_`` and a plain-text ``__repr__``).
+
+    Attributes
+    ----------
+    chapter : str
+        The chapter key.
+    rows : tuple of WallChangeRow
+        Its claims that carry the wall readings, in ledger order.
+    """
+
+    chapter: str
+    rows: tuple[WallChangeRow, ...]
+
+    @property
+    def turned(self) -> tuple[str, ...]:
+        """The claims whose verdict turns over with the wall law."""
+        return tuple(r.id for r in self.rows if r.agreed_before != r.agrees_after)
+
+    def largest_change(self) -> float:
+        """The largest relative change ``|after / before - 1|`` over the rows [-] (0 if
+        none; rows with a zero ``before`` are skipped)."""
+        out = [abs(r.after / r.before - 1.0) for r in self.rows if r.before]
+        return max(out, default=0.0)
+
+    def __repr__(self) -> str:
+        lines = [f"{'claim':30s} {'printed':>10s} {'before':>10s} {'after':>10s}  verdict"]
+        for r in self.rows:
+            verdict = ("agrees" if r.agrees_after else "disagrees") + (
+                " (turned over)" if r.agreed_before != r.agrees_after else "")
+            unit = "" if r.unit == "-" else f" [{r.unit}]"
+            lines.append(f"{r.id:30s} {format_value(r.printed):>10s} "
+                         f"{format_value(r.before):>10s} {format_value(r.after):>10s}  "
+                         f"{verdict}{unit}")
+        return "\n".join(lines)
+
+    def _repr_html_(self) -> str:
+        head = ("<tr><th>claim</th><th>printed</th><th>book's wall (Hunt-Crossley)</th>"
+                "<th>wall from restitution 0.5</th><th>verdict there</th></tr>")
+        body = []
+        for r in self.rows:
+            verdict = ("agrees" if r.agrees_after else "disagrees")
+            if r.agreed_before != r.agrees_after:
+                verdict = f"<b>{verdict} (turned over)</b>"
+            body.append(f"<tr><td><code>{html.escape(r.id)}</code></td>"
+                        f"<td>{format_with_unit(r.printed, r.unit)}</td>"
+                        f"<td>{format_with_unit(r.before, r.unit)}</td>"
+                        f"<td>{format_with_unit(r.after, r.unit)}</td><td>{verdict}</td></tr>")
+        return ('<div style="overflow-x:auto"><table style="font-size:90%">'
+                f'{head}{"".join(body)}</table></div>')
+
+
+def wall_change_table(chapter: str, results: Sequence[ClaimResult] | None = None
+                      ) -> WallChangeTable:
+    """The claims of ``chapter`` on the book's wall law and on a measurable one.
+
+    The "before" is each claim's computed value (the default, the book's Hunt-Crossley
+    wall, :data:`decel.contact.wall.BOOK_WALL`), the "after" its reading
+    :data:`RESTITUTION_READING` (the restitution law at e = 0.5, same stiffness): both
+    computed, nothing typed.
+
+    Parameters
+    ----------
+    chapter : str
+        A key of :mod:`decel.chapters`.
+    results : sequence of ClaimResult or None, optional
+        Already evaluated claims; None (default) evaluates the chapter's.
+
+    Returns
+    -------
+    WallChangeTable
+        One row per claim of the chapter with the wall readings.
+
+    Examples
+    --------
+    >>> t = wall_change_table("concrete")
+    >>> t.rows[0].id
+    'concrete-peak-container'
+    """
+    table = claims_table(chapter, results)
+    rows = []
+    for r in table.rows:
+        after = dict(r.readings).get(RESTITUTION_READING)
+        if after is None or r.computed is None:
+            continue
+        c = claims[r.id]
+        rows.append(WallChangeRow(id=r.id, unit=r.unit, printed=r.printed, before=r.computed,
+                                  after=after, agreed_before=c.agrees(r.computed),
+                                  agrees_after=c.agrees(after)))
+    return WallChangeTable(chapter=chapter, rows=tuple(rows))
