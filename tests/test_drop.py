@@ -579,9 +579,10 @@ def test_the_paper_variant_pulls_as_printed():
 
 
 def test_wall_strike_is_a_penalty_impact():
-    """An undamped wall is elastic: the payload leaves it as fast as it came (the book's law
-    with c_wall = 0, and the restitution law at e = 1)."""
-    for p in (decel.presets["energy-balance"].replace(c_wall=0.0, alpha=0.0, delta=0.0),
+    """An undamped wall is elastic: the payload leaves it as fast as it came (the book's earlier
+    law with c_wall = 0, and the restitution law at e = 1)."""
+    for p in (decel.presets["energy-balance"].replace(wall_law="hunt-crossley", c_wall=0.0,
+                                                      alpha=0.0, delta=0.0),
               decel.presets["energy-balance"].replace(wall_law="restitution",
                                                       wall_restitution=1.0, alpha=0.0,
                                                       delta=0.0)):

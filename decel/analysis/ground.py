@@ -75,14 +75,14 @@ GROUNDS: Mapping[str, GroundReading] = MappingProxyType({
 #: re-runs the calibration and checks it still agrees. Calibrated on the admissible
 #: consistent model (non-adhesive ground, payload wall stop), 2026-12-16; before it (adhesive
 #: ground, no stop) the fit was grass 10 / 475.409, sand 0.019326 / 500, water 0.0720511 /
-#: drag 79.8213. Water's drag now sits at its upper bound (500). On a wall from restitution
-#: 0.5 (same stiffness) the fit is grass 8.02431 / 310.653, sand 7.76476 / 263.755, water
-#: 0.527765 / drag 500 (the ledger's wall readings refit it).
+#: drag 79.8213. Water's drag now sits at its upper bound (500). Refitted 2026-12-24 for the
+#: restitution wall law (e = 0.5; with the book's earlier Hunt-Crossley wall it was grass
+#: 7.77269 / 303.183, sand 7.75855 / 271.888, water 0.568956 / drag 500).
 CALIBRATED: Mapping[str, Mapping[str, float]] = MappingProxyType({
     "concrete": {"stiffness_scale": 1.0, "damping": 0.0, "drag": 0.0},
-    "grass": {"stiffness_scale": 7.77269, "damping": 303.183, "drag": 0.0},
-    "sand": {"stiffness_scale": 7.75855, "damping": 271.888, "drag": 0.0},
-    "water": {"stiffness_scale": 0.568956, "damping": 0.0, "drag": 500.0},
+    "grass": {"stiffness_scale": 8.02431, "damping": 310.653, "drag": 0.0},
+    "sand": {"stiffness_scale": 7.76476, "damping": 263.755, "drag": 0.0},
+    "water": {"stiffness_scale": 0.527765, "damping": 0.0, "drag": 500.0},
 })
 
 

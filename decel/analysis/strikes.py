@@ -87,7 +87,7 @@ def strike_map(base: DropParams, *, restitutions: Sequence[float],
 
 
 def book_wall_point(base: DropParams, *, t_end: float = T_STRIKE) -> tuple[float, float]:
-    """The drop ``base`` on the book's Hunt-Crossley wall
+    """The drop ``base`` on the book's earlier Hunt-Crossley wall
     (:data:`decel.contact.wall.BOOK_WALL`): the restitution of its fastest strike [-] and
     its peak payload acceleration [g].
 

@@ -7,7 +7,8 @@
   branches (flattened and inverted), its inversion deflection, Reissner's small-deflection
   limit, and the tabulated curve the drop engine runs (``ground_law="table"``);
 - :mod:`decel.contact.wall`: the payload-wall strike set by a measurable coefficient of
-  restitution, beside the book's Hunt-Crossley law (the default) as a named entry.
+  restitution (the default wall law), and the book's earlier Hunt-Crossley law as a named
+  entry.
 """
 
 from __future__ import annotations

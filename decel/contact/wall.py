@@ -43,20 +43,20 @@ __all__ = ["damping_factor", "free_strike_restitution", "lankarani_nikravesh",
 
 #: the restitutions the law is set up for [-] (below 0.05 the damping grows without bound)
 RESTITUTION_RANGE = (0.05, 1.0)
-#: the book's wall law, the default of :class:`decel.model.params.DropParams` (Hunt and
-#: Crossley with a constant damping; the paper gives none), as a named entry so that every
-#: comparison with a measurable wall is computed: the fields it sets
+#: the wall law of the book's earlier editions (Hunt and Crossley with a constant damping;
+#: the paper gives none), kept as a named entry so that every before/after is computed:
+#: the fields of :class:`decel.model.params.DropParams` it sets
 BOOK_WALL = MappingProxyType({"wall_law": "hunt-crossley", "k_wall": 1.0e6, "c_wall": 1.0e5})
-#: plausible walls beside the book's (Hunt-Crossley, ``k_wall`` = 1e6 N/m), one change at a
-#: time: the restitution law at e = 0.2, 0.5 and 0.8, and the contact stiffness x0.1 and
-#: x10; name -> the fields of :class:`decel.model.params.DropParams` it sets (the wall
-#: readings of the ledger, :mod:`decel.paper.claims.walls`)
+#: plausible walls around the default (restitution 0.5, ``k_wall`` = 1e6 N/m), one change at
+#: a time, and the book's earlier law: name -> the fields of
+#: :class:`decel.model.params.DropParams` it sets (the wall readings of the ledger,
+#: :mod:`decel.paper.claims.walls`)
 WALL_ALTERNATIVES = MappingProxyType({
     "restitution 0.2": MappingProxyType({"wall_law": "restitution", "wall_restitution": 0.2}),
-    "restitution 0.5": MappingProxyType({"wall_law": "restitution", "wall_restitution": 0.5}),
     "restitution 0.8": MappingProxyType({"wall_law": "restitution", "wall_restitution": 0.8}),
     "stiffness x0.1": MappingProxyType({"k_wall": 1.0e5}),
     "stiffness x10": MappingProxyType({"k_wall": 1.0e7}),
+    "book's Hunt-Crossley": BOOK_WALL,
 })
 _EPS_POLE = 1e-14  # distance of the upper end from the pole chi = 1 / e [-]
 
@@ -206,7 +206,7 @@ def lankarani_nikravesh(restitution: float) -> float:
 
 
 def book_wall(p):
-    """``p`` with the book's wall law (:data:`BOOK_WALL`).
+    """``p`` with the wall law of the book's earlier editions (:data:`BOOK_WALL`).
 
     Parameters
     ----------

@@ -40,9 +40,10 @@ def undamped_params():
     -------
     decel.model.params.DropParams
         Preset :data:`EX_PRESET` with ``A = Delta = alpha = delta = 0`` and an elastic wall
-        stop (``c_wall = 0``): nothing dissipates.
+        stop (restitution 1): nothing dissipates.
     """
-    return presets[EX_PRESET].replace(A=0.0, Delta=0.0, alpha=0.0, delta=0.0, c_wall=0.0)
+    return presets[EX_PRESET].replace(A=0.0, Delta=0.0, alpha=0.0, delta=0.0,
+                                      wall_restitution=1.0)
 
 
 def _run(params, variant: str):

@@ -394,7 +394,7 @@ _STRIKE_COLOURS = ("#0b5394", "#b45f06", "#38761d", "#741b47")  # one per contac
 def plot_strike_map(sm, *, book: tuple[float, float] | None = None) -> Figure:
     """The payload's peak [g] against the wall's restitution [-], one line per contact
     stiffness, with the free-strike estimate ``v_in sqrt(k / m) f(e)`` dashed beside each
-    (log y axis) and, if given, the book's wall law as a star.
+    (log y axis) and, if given, the book's earlier wall law as a star.
 
     Parameters
     ----------
@@ -402,8 +402,9 @@ def plot_strike_map(sm, *, book: tuple[float, float] | None = None) -> Figure:
         The strike map (:func:`decel.analysis.strikes.strike_map`), at most four
         stiffnesses.
     book : (float, float) or None, optional
-        ``(restitution [-], peak [g])`` of the same drop on the book's Hunt-Crossley wall
-        (its restitution at the strike's speed), drawn as a star (None: not drawn).
+        ``(restitution [-], peak [g])`` of the same drop on the book's earlier
+        Hunt-Crossley wall (its restitution at the strike's speed), drawn as a star (None:
+        not drawn).
 
     Returns
     -------
@@ -431,7 +432,7 @@ def plot_strike_map(sm, *, book: tuple[float, float] | None = None) -> Figure:
                 label="free-strike estimate" if i == 0 else None)
     if book is not None:
         ax.plot([book[0]], [book[1]], "*", color="k", ms=11,
-                label=f"book's wall (Hunt-Crossley): {book[1]:.0f} g")
+                label=f"book's earlier wall (Hunt-Crossley): {book[1]:.0f} g")
     ax.set_yscale("log")
     label(ax, "restitution of the wall e", "peak payload acceleration", xunit="-",
           yunit="g")

@@ -174,7 +174,7 @@ class DropParams:
     c_wall : float
         Hunt-Crossley damping of the payload-wall contact for ``wall_law="hunt-crossley"``
         [N s/m^2], >= 0: the damping force ``c_wall d d'`` vanishes at zero penetration
-        (Hunt and Crossley 1975). Default 1e5, the book's value (not printed by the
+        (Hunt and Crossley 1975). Default 1e5, the book's earlier value (not printed by the
         paper); unread by the restitution law.
     ground_law : str
         The ground's elastic contact law [-]: ``"shell"`` (default, the paper's energies
@@ -188,14 +188,14 @@ class DropParams:
         ``TABLE_POINTS`` (64) points; linear between points and beyond the last (its last
         slope); its energy is the exact integral. Empty for the shell law.
     wall_law : str
-        The payload-wall contact law [-]: ``"hunt-crossley"`` (default):
-        ``k_wall d + c_wall d d'``, the book's law (:data:`decel.contact.wall.BOOK_WALL`;
-        the paper gives none), whose restitution falls with the impact speed (0.94 at
-        1 m/s, 0.71 at 6.2 m/s for the defaults); or ``"restitution"``:
+        The payload-wall contact law [-]: ``"restitution"`` (default):
         ``k_wall d (1 + chi d' / v_in)`` with ``v_in`` the strike's impact speed and
         ``chi`` set by :func:`decel.contact.wall.damping_factor` so that every strike
         returns ``wall_restitution``, whatever its speed (``c_wall`` unread): a wall from a
-        measurable coefficient of restitution.
+        measurable coefficient of restitution; or ``"hunt-crossley"``:
+        ``k_wall d + c_wall d d'``, the law of the book's earlier editions
+        (:data:`decel.contact.wall.BOOK_WALL`; the paper gives none), whose restitution
+        falls with the impact speed (0.94 at 1 m/s, 0.71 at 6.2 m/s for the defaults).
     wall_restitution : float
         Coefficient of restitution of a payload-wall strike for ``wall_law="restitution"``
         [-], in [0.05, 1]; default 0.5, the middle of 0.2-0.6 for a rigid box striking a
@@ -242,7 +242,7 @@ class DropParams:
     c_wall: float = 1.0e5
     ground_law: str = "shell"
     ground_table: tuple = ()
-    wall_law: str = "hunt-crossley"
+    wall_law: str = "restitution"
     wall_restitution: float = 0.5
 
     @property

@@ -27,7 +27,7 @@ from decel.paper.ledger import (
 
 __all__ = ["ClaimsTable", "claims_table", "StatementsTable", "statements_table",
            "format_value", "format_with_unit", "STATUS_MARK", "WallChangeTable", "WallChangeRow",
-           "wall_change_table", "RESTITUTION_READING"]
+           "wall_change_table", "BOOK_WALL_READING"]
 
 STATUS_MARK = {s: s for s in STATUSES}
 _COLOURS = {
@@ -364,22 +364,22 @@ def statements_table(results: Sequence[ClaimResult] | None = None, *, brief: boo
     return StatementsTable(tuple(statements(list(results))), brief=bool(brief))
 
 
-#: the reading of a wall from a measurable restitution, 0.5 at the book's stiffness (the
-#: "after" of a change of wall law; the "before" is the computed value on the book's wall)
-RESTITUTION_READING = WALL_LABELS["restitution 0.5"]
+#: the reading that holds the book's earlier wall law (the "before" of the wall change; the
+#: "after" is the computed value on the default wall, restitution 0.5)
+BOOK_WALL_READING = WALL_LABELS["book's Hunt-Crossley"]
 
 
 @dataclass(frozen=True)
 class WallChangeRow:
-    """One claim on the book's wall and on a wall from a measurable restitution.
+    """One claim before and after the change of the default wall law.
 
     Attributes
     ----------
     id, unit : str
         The claim and the unit of its values.
     printed, before, after : float
-        The printed value, the value on the book's Hunt-Crossley wall (the default) and on
-        a wall from restitution 0.5 at the same stiffness [``unit``].
+        The printed value, the value on the book's earlier Hunt-Crossley wall and on the
+        default wall from restitution 0.5 (same stiffness) [``unit``].
     agreed_before, agrees_after : bool
         Whether each value meets the claim's criterion.
     """
@@ -395,7 +395,7 @@ class WallChangeRow:
 
 @dataclass(frozen=True)
 class WallChangeTable:
-    """Claims of one chapter on the book's wall and on a wall from restitution 0.5
+    """Claims of one chapter before and after the default wall law changed
     (``_repr_html_`` and a plain-text ``__repr__``).
 
     Attributes
@@ -411,7 +411,7 @@ class WallChangeTable:
 
     @property
     def turned(self) -> tuple[str, ...]:
-        """The claims whose verdict turns over with the wall law."""
+        """The claims whose verdict turned over with the wall law."""
         return tuple(r.id for r in self.rows if r.agreed_before != r.agrees_after)
 
     def largest_change(self) -> float:
@@ -432,8 +432,8 @@ class WallChangeTable:
         return "\n".join(lines)
 
     def _repr_html_(self) -> str:
-        head = ("<tr><th>claim</th><th>printed</th><th>book's wall (Hunt-Crossley)</th>"
-                "<th>wall from restitution 0.5</th><th>verdict there</th></tr>")
+        head = ("<tr><th>claim</th><th>printed</th><th>before: Hunt-Crossley wall</th>"
+                "<th>now: restitution 0.5</th><th>verdict now</th></tr>")
         body = []
         for r in self.rows:
             verdict = ("agrees" if r.agrees_after else "disagrees")
@@ -449,12 +449,11 @@ class WallChangeTable:
 
 def wall_change_table(chapter: str, results: Sequence[ClaimResult] | None = None
                       ) -> WallChangeTable:
-    """The claims of ``chapter`` on the book's wall law and on a measurable one.
+    """The claims of ``chapter`` on the book's earlier wall law and on the default one.
 
-    The "before" is each claim's computed value (the default, the book's Hunt-Crossley
-    wall, :data:`decel.contact.wall.BOOK_WALL`), the "after" its reading
-    :data:`RESTITUTION_READING` (the restitution law at e = 0.5, same stiffness): both
-    computed, nothing typed.
+    The "before" is each claim's reading :data:`BOOK_WALL_READING` (the Hunt-Crossley wall,
+    :data:`decel.contact.wall.BOOK_WALL`), the "after" its computed value (the default
+    restitution wall, e = 0.5): both computed, nothing typed.
 
     Parameters
     ----------
@@ -477,11 +476,11 @@ def wall_change_table(chapter: str, results: Sequence[ClaimResult] | None = None
     table = claims_table(chapter, results)
     rows = []
     for r in table.rows:
-        after = dict(r.readings).get(RESTITUTION_READING)
-        if after is None or r.computed is None:
+        before = dict(r.readings).get(BOOK_WALL_READING)
+        if before is None or r.computed is None:
             continue
         c = claims[r.id]
-        rows.append(WallChangeRow(id=r.id, unit=r.unit, printed=r.printed, before=r.computed,
-                                  after=after, agreed_before=c.agrees(r.computed),
-                                  agrees_after=c.agrees(after)))
+        rows.append(WallChangeRow(id=r.id, unit=r.unit, printed=r.printed, before=before,
+                                  after=r.computed, agreed_before=c.agrees(before),
+                                  agrees_after=c.agrees(r.computed)))
     return WallChangeTable(chapter=chapter, rows=tuple(rows))

@@ -1,12 +1,11 @@
 """Wall-law readings: how a claim whose number involves a payload-wall strike moves with the
 wall law the paper does not give.
 
-The default wall (:class:`decel.model.params.DropParams`: the book's Hunt-Crossley law,
-``k_wall`` = 1e6 N/m, ``c_wall`` = 1e5 N s/m^2; the paper gives none) is the claim's
-computed value. Each reading changes one thing at a time: a wall from a measurable
-coefficient of restitution (0.2, 0.5 or 0.8, same stiffness) or the contact stiffness x0.1
-or x10, so a verdict that turns over under a plausible wall says so in the ledger's
-robustness column. The readings apply to
+The default wall (:class:`decel.model.params.DropParams`: the ``"restitution"`` law, e =
+0.5, ``k_wall`` = 1e6 N/m) is the claim's computed value. Each reading changes one thing at a
+time: the restitution to 0.2 or 0.8, the contact stiffness to x0.1 or x10, or the book's
+earlier Hunt-Crossley wall (:data:`decel.contact.wall.BOOK_WALL`), so a verdict that turns
+over under a plausible wall says so in the ledger's robustness column. The readings apply to
 the consistent variant only (the paper's variant has no wall).
 """
 
@@ -21,11 +20,11 @@ __all__ = ["WALL_READINGS", "WALL_LABELS", "with_wall_readings"]
 
 #: the readings' names in the ledger, per key of :data:`~decel.contact.wall.WALL_ALTERNATIVES`
 WALL_LABELS = {
-    "restitution 0.2": "wall from restitution 0.2 (k_wall 1e6 N/m)",
-    "restitution 0.5": "wall from restitution 0.5 (k_wall 1e6 N/m)",
-    "restitution 0.8": "wall from restitution 0.8 (k_wall 1e6 N/m)",
+    "restitution 0.2": "wall restitution 0.2 (default 0.5)",
+    "restitution 0.8": "wall restitution 0.8 (default 0.5)",
     "stiffness x0.1": "wall stiffness x0.1 (1e5 N/m; default 1e6)",
     "stiffness x10": "wall stiffness x10 (1e7 N/m; default 1e6)",
+    "book's Hunt-Crossley": "the book's earlier wall (Hunt-Crossley, c_wall = 1e5 N s/m^2)",
 }
 
 
