@@ -248,14 +248,18 @@ def test_design_explorer_judges_the_design_as_decel_design_does():
     from decel.design import evaluate
     from decel.exercises.design import problem
     from decel.widgets import design_explorer
-    from decel.widgets.design import compute_design, design_region
+    from decel.widgets.design import compute_design, design_readout, design_region
 
     values = {"k": 15000.0, "pretension": 1.2, "alpha": 50.0, "H": 2.0}
     data = compute_design(values)
     ev = evaluate(problem(heights=(2.0,)), np.array([[15000.0, 1.2, 50.0]]))
     assert data["peak_g"] == ev.peak_g[0] and data["feasible"] == ev.feasible[0]
+    # the strike margin: the payload's smallest distance to the wall, from fine steps
+    assert 0.0 < data["margin"] < data["clearance"]
+    assert "closest to the wall" in design_readout(data)
     soft = compute_design(values | {"k": 1000.0, "alpha": 1.0})
     assert not soft["feasible"] and soft["strikes"] > 0  # soft and undamped: it strikes
+    assert soft["margin"] < 0.0 and "touches the wall" in design_readout(soft)
     region = design_region(1.2, 2.0)
     assert region["peak_g"].shape == (region["alpha"].size, region["k"].size)
     assert region["feasible"].any() and not region["feasible"].all()

@@ -11,6 +11,7 @@ feasible region of the (k, alpha) plane around it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from functools import lru_cache
 from io import BytesIO
@@ -20,8 +21,11 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import LogNorm
 from matplotlib.figure import Figure
 
-from decel.design import Problem, evaluate
+from decel.analysis.phases import largest_penetration
+from decel.design import Problem, evaluate, scenario_drops
+from decel.design.certify import MAX_STEP
 from decel.exercises.design import BOUNDS, SOFT_GROUND, base
+from decel.solvers.drop import SolverError, simulate
 from decel.widgets.drop import Control
 
 __all__ = ["DESIGN_CONTROLS", "compute_design", "design_region", "design_readout",
@@ -56,7 +60,9 @@ def compute_design(values: Mapping[str, float]) -> dict[str, object]:
     -------
     dict of str to object
         ``peak_g`` [g] (robust over the two grounds), ``rattle`` (used) and ``clearance``
-        [m], ``strikes`` [-], ``feasible`` (bool) and ``values``.
+        [m], ``margin`` [m] (the payload's smallest distance to the wall over the two drops,
+        re-simulated with steps of at most :data:`decel.design.certify.MAX_STEP`; negative
+        when it strikes), ``strikes`` [-], ``feasible`` (bool) and ``values``.
 
     Examples
     --------
@@ -66,9 +72,19 @@ def compute_design(values: Mapping[str, float]) -> dict[str, object]:
     """
     prob = _problem(values["H"])
     ev = evaluate(prob, np.array([[values["k"], values["pretension"], values["alpha"]]]))
+    design = prob.design({n: values[n] for n in prob.names})
+    margin = math.inf
+    for p in scenario_drops(prob, design):
+        try:
+            r = simulate(p, t_end=prob.t_end, max_step=MAX_STEP)
+        except SolverError:
+            margin = -math.inf
+            break
+        margin = min(margin, -largest_penetration(r))
     return {"peak_g": float(ev.peak_g[0]), "rattle": float(ev.rattle[0]),
-            "clearance": prob.base.clearance, "strikes": int(ev.strikes[0]),
-            "feasible": bool(ev.feasible[0]), "values": dict(values)}
+            "clearance": prob.base.clearance, "margin": margin,
+            "strikes": int(ev.strikes[0]), "feasible": bool(ev.feasible[0]),
+            "values": dict(values)}
 
 
 @lru_cache(maxsize=16)
@@ -99,6 +115,10 @@ def design_region(pretension: float, height: float) -> dict[str, np.ndarray]:
             "feasible": ev.feasible.reshape(kk.shape)}
 
 
+_UM = 1e6  # m -> um
+_SHOW_UM = 1e-4  # a strike margin below this is shown in um [m]
+
+
 def design_readout(data: Mapping[str, object]) -> str:
     """HTML readout of :func:`compute_design`.
 
@@ -110,13 +130,22 @@ def design_readout(data: Mapping[str, object]) -> str:
     Returns
     -------
     str
-        One line of HTML: the robust peak [g], rattle space used of the available [mm], and
-        whether the payload strikes.
+        One line of HTML: the robust peak [g], rattle space used of the available [mm], the
+        payload's smallest distance to the wall [mm] (the strike margin), and whether the
+        payload strikes.
     """
     verdict = ("<b>feasible</b>" if data["feasible"] else
                f"<b>infeasible</b> ({data['strikes']} wall strike(s))")
+    margin = data.get("margin", math.nan)
+    if margin >= _SHOW_UM:
+        wall = f"closest to the wall <b>{margin * _MM:.2f} mm</b>"
+    elif margin > 0.0:
+        wall = f"closest to the wall <b>{margin * _UM:.2f} um</b> (on the strike boundary)"
+    else:
+        wall = "<b>touches the wall</b>"
     return (f"robust peak payload acceleration <b>{data['peak_g']:.1f} g</b>; rattle space "
-            f"used {data['rattle'] * _MM:.1f} of {data['clearance'] * _MM:.1f} mm; {verdict}")
+            f"used {data['rattle'] * _MM:.1f} of {data['clearance'] * _MM:.1f} mm; {wall}; "
+            f"{verdict}")
 
 
 class DesignFigure:
