@@ -225,3 +225,34 @@ def test_strike_peaks_follow_the_free_strike_estimate():
     e_book, g_book = book_wall_point(p)
     same = strike_map(p, restitutions=[e_book], stiffnesses=[1e6])
     assert same.peak_g[0, 0] == pytest.approx(g_book, rel=2e-3)
+
+
+# -- the laws as data (issue 20, item 3) --------------------------------------------------------
+@pytest.mark.parametrize("entry", __import__("decel.model.laws", fromlist=["CONTACT_LAWS"])
+                         .CONTACT_LAWS, ids=lambda x: f"{x.role}-{x.name}")
+def test_every_registered_law_runs_a_drop_and_closes_its_budget(entry):
+    """Each entry of the registry names real fields and budget terms, and a drop on it
+    closes its energy budget, with its losses in the channel the entry names."""
+    from decel.contact.elastic import elastic_ground_table
+    from decel.model.energy import DISSIPATION_KEYS, ENERGY_PARTS
+    from decel.model.params import DropParams
+
+    fields = set(DropParams.__dataclass_fields__)
+    assert set(entry.reads) <= fields and entry.stored in ENERGY_PARTS
+    assert entry.dissipated == "" or entry.dissipated in DISSIPATION_KEYS
+    p = decel.presets["energy-balance"]
+    if entry.role == "ground":
+        change = {"ground_law": entry.name}
+        if entry.name == "table":
+            change["ground_table"] = elastic_ground_table(E=3e9, h=4.78e-3, R=0.12, nu=0.35,
+                                                          e_max=0.02)
+    else:
+        change = {"wall_law": entry.name}
+    r = decel.simulate(p.replace(**change), t_end=0.1, rtol=1e-9)
+    E = r.energy
+    residual = E["total"] + E["dissipated"] - E["total"][0]
+    assert np.max(np.abs(residual)) < 1e-6 * E["total"][0]
+    if entry.dissipated:
+        assert r.energy[entry.dissipated][-1] > 0.0  # the strike lost energy there
+    with pytest.raises(ValueError, match=f"{entry.role}_law"):
+        p.replace(**{f"{entry.role}_law": entry.name + "-typo"})

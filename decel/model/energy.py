@@ -30,9 +30,9 @@ import math
 import numpy as np
 
 from decel._jit import jit
-from decel.model.equations import _variant, table_interval
+from decel.model.equations import _variant
+from decel.model.laws import ground_energy, wall_stored
 from decel.model.layout import (
-    GROUND_TABLE,
     N_STATE,
     PARAM_DTYPES,
     State,
@@ -66,16 +66,6 @@ _W, _REL = int(State.W_coupling), int(State.D_release)
 
 # ----------------------------------------------------------------------------- compiled
 @jit()
-def _table_energy(par, e):
-    """Energy [J] of the tabulated ground force at deflection ``e`` [m] (exact integral of
-    the piecewise-linear force)."""
-    i = min(table_interval(par, e), par.table_n - 1) - 1  # the segment of table_force
-    de = e - par.table_e[i]
-    slope = (par.table_F[i + 1] - par.table_F[i]) / (par.table_e[i + 1] - par.table_e[i])
-    return par.table_U[i] + par.table_F[i] * de + 0.5 * slope * de * de
-
-
-@jit()
 def shell_energy_at(par, e):
     """Elastic energy of the ground contact [J] at deflection ``e`` [m] (>= 0): the
     potential of :func:`decel.model.equations.elastic_at`.
@@ -92,15 +82,7 @@ def shell_energy_at(par, e):
     float
         The elastic energy ``U(e)`` [J].
     """
-    if par.ground_law == GROUND_TABLE:
-        return _table_energy(par, e)
-    a, K, b, c, e_c = par.a, par.K, par.b, par.c, par.e_c
-    u1 = 2.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + b / 3.0 * e**3
-    if math.isfinite(e_c) and e > e_c:
-        u1c = 2.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + b / 3.0 * e_c**3
-        u2c = 8.0 / 3.0 * a * e_c**1.5 + 0.5 * K * e_c * e_c + c * e_c
-        return 8.0 / 3.0 * a * e**1.5 + 0.5 * K * e * e + c * e + u1c - u2c
-    return u1
+    return ground_energy(par, e)
 
 
 @jit()
@@ -142,7 +124,7 @@ def energy_parts(y, par, paper):
     if not paper and par.payload:
         c = par.clearance
         d = max(e - c - z, z - c, 0.0)
-        wall = 0.5 * par.k_wall * d * d
+        wall = wall_stored(par, d)
     return kin, grav, springs, shell, wall
 
 

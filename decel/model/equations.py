@@ -76,10 +76,15 @@ import numpy as np
 from decel import _validate as v
 from decel._jit import jit
 from decel.constants import VARIANTS
-from decel.model.layout import (
+from decel.model.laws import (
     GROUND_TABLE,
+    ground_force,
+    table_force,
+    table_interval,
+    wall_damping,
+)
+from decel.model.layout import (
     N_STATE,
-    WALL_RESTITUTION,
     Mode,
     State,
     param_record,
@@ -134,56 +139,6 @@ class Forces(NamedTuple):
 
 # ----------------------------------------------------------------------------- compiled
 @jit()
-def table_interval(par, e):
-    """The interval of the ground's table that holds deflection ``e`` [m]: ``i`` for
-    ``table_e[i-1] <= e < table_e[i]`` (1 to ``table_n - 1``), ``table_n`` beyond the last
-    point. The engine keeps it as the mode's ``phase`` (each node is an event, so that no step
-    straddles a kink of the force).
-
-    Parameters
-    ----------
-    par : numpy.record
-        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
-    e : float
-        Deflection [m], >= 0.
-
-    Returns
-    -------
-    int
-        The interval [-].
-    """
-    i = 1
-    while i < par.table_n and e >= par.table_e[i]:
-        i += 1
-    return i
-
-
-@jit()
-def table_force(par, e, interval):
-    """Elastic force [N] of the ground's tabulated curve at deflection ``e`` [m] on its
-    ``interval`` (:func:`table_interval`): the straight line through the interval's two
-    points (beyond the last point, through the last two).
-
-    Parameters
-    ----------
-    par : numpy.record
-        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
-    e : float
-        Deflection [m], >= 0.
-    interval : int
-        The table's interval, 1 to ``table_n`` [-].
-
-    Returns
-    -------
-    float
-        Elastic force of the ground [N].
-    """
-    i = min(max(interval, 1), par.table_n - 1) - 1  # the segment's left point
-    slope = (par.table_F[i + 1] - par.table_F[i]) / (par.table_e[i + 1] - par.table_e[i])
-    return par.table_F[i] + slope * (e - par.table_e[i])
-
-
-@jit()
 def elastic_at(par, e, phase):
     """Elastic contact force [N] of the ground law at deflection ``e`` [m] (>= 0) in
     ``phase``: the shell phase (1 or 2) of the ``"shell"`` law, the table's interval
@@ -204,12 +159,7 @@ def elastic_at(par, e, phase):
     float
         Upward elastic force of the ground on the container [N].
     """
-    if par.ground_law == GROUND_TABLE:
-        return table_force(par, e, phase)
-    r = math.sqrt(e)
-    if phase == 1:
-        return par.a * r + par.K * e + par.b * e * e
-    return 4.0 * par.a * r + par.K * e + par.c
+    return ground_force(par, e, phase)
 
 
 @jit()
@@ -264,9 +214,7 @@ def wall_at(y, par, mode):
     if mode.wall == 0 or not par.payload:
         return 0.0, 0.0, False
     db, db_dot, dt, dt_dot = penetration_at(y, par, mode.contact)
-    c = par.c_wall  # Hunt and Crossley's damping [N s/m^2]
-    if par.wall_law == WALL_RESTITUTION:  # set by the strike's impact speed
-        c = par.wall_chi * par.k_wall / mode.strike if mode.strike > 0.0 else 0.0
+    c = wall_damping(par, mode.strike)  # the law's damping coefficient [N s/m^2]
     if mode.wall < 0:
         damp = c * db * db_dot
         return par.k_wall * db + damp, damp, mode.contact

@@ -24,7 +24,15 @@ from typing import NamedTuple
 import numpy as np
 
 from decel.contact.wall import damping_factor
-from decel.model.params import GROUND_LAWS, TABLE_POINTS, UNITS, WALL_LAWS, DropParams
+from decel.model.laws import (
+    GROUND_LAWS,
+    GROUND_SHELL,
+    GROUND_TABLE,
+    WALL_HUNT_CROSSLEY,
+    WALL_LAWS,
+    WALL_RESTITUTION,
+)
+from decel.model.params import TABLE_POINTS, UNITS, DropParams
 
 __all__ = ["State", "N_STATE", "Mode", "MODE_DTYPE", "PARAM_DTYPE", "PARAM_DTYPE_SMALL",
            "PARAM_DTYPES", "param_dtype", "NUMERIC_FIELDS",
@@ -115,10 +123,6 @@ class Mode(NamedTuple):
 MODE_DTYPE = np.dtype([("contact", "?"), ("phase", "i8"), ("sZ", "i8"), ("sz", "i8"),
                        ("grip", "?"), ("wall", "i8"), ("strike", "f8")])
 
-GROUND_SHELL = GROUND_LAWS.index("shell")  # the paper's shell energies (a, K, b, c, e_c) [-]
-GROUND_TABLE = GROUND_LAWS.index("table")  # a tabulated force curve (ground_table) [-]
-WALL_HUNT_CROSSLEY = WALL_LAWS.index("hunt-crossley")  # k_wall d + c_wall d d' [-]
-WALL_RESTITUTION = WALL_LAWS.index("restitution")  # k_wall d (1 + chi d' / v_in) [-]
 
 #: the numeric fields of DropParams (in declaration order), each a float64 of the record
 NUMERIC_FIELDS: tuple[str, ...] = tuple(name for name in DropParams.__dataclass_fields__
@@ -172,7 +176,7 @@ def derive(rows: np.recarray) -> None:
         Records of :data:`PARAM_DTYPE` or :data:`PARAM_DTYPE_SMALL`.
     """
     rows.clearance = rows.L0 - rows.h_wall - 0.5 * rows.payload_height
-    restitution = rows.wall_law == WALL_LAWS.index("restitution")
+    restitution = rows.wall_law == WALL_RESTITUTION
     chi = {e: damping_factor(e) for e in np.unique(rows.wall_restitution[restitution]).tolist()}
     rows.wall_chi = [chi[e] if r else 0.0
                      for e, r in zip(rows.wall_restitution.tolist(), restitution.tolist())]

@@ -16,6 +16,7 @@ from dataclasses import dataclass, fields, replace
 
 from decel import _validate as v
 from decel.constants import G
+from decel.model.laws import GROUND_LAWS, WALL_LAWS
 
 __all__ = ["DropParams", "impact_speed", "UNITS", "GROUND_LAWS", "WALL_LAWS", "TABLE_POINTS"]
 
@@ -49,13 +50,6 @@ UNITS = {
 }
 
 _PAYLOAD_STARTS = ("equilibrium", "unloaded")
-#: the ground's contact laws: the paper's shell energies (``a``, ``K``, ``b``, ``c``, ``e_c``)
-#: or a tabulated elastic force curve (``ground_table``)
-GROUND_LAWS = ("shell", "table")
-#: the payload-wall contact laws: Hunt and Crossley's ``k_wall d + c_wall d d'`` with the
-#: book's constant ``c_wall``, or the same form with the damping set per strike from a
-#: coefficient of restitution (:mod:`decel.contact.wall`)
-WALL_LAWS = ("hunt-crossley", "restitution")
 TABLE_POINTS = 64  # most points of a tabulated ground force curve [-]
 _H_DEFAULT = 2.0  # drop height behind the default impact speed [m]
 

@@ -67,8 +67,8 @@ def compute_design(values: Mapping[str, float]) -> dict[str, object]:
     Examples
     --------
     >>> d = compute_design({"k": 15000.0, "pretension": 1.2, "alpha": 50.0, "H": 2.0})
-    >>> sorted(d)[:3], d["feasible"]
-    (['clearance', 'feasible', 'peak_g'], True)
+    >>> sorted(d)[:3], d["feasible"], bool(d["margin"] > 0.0)
+    (['clearance', 'feasible', 'margin'], True, True)
     """
     prob = _problem(values["H"])
     ev = evaluate(prob, np.array([[values["k"], values["pretension"], values["alpha"]]]))
