@@ -30,7 +30,8 @@ def test_trace_checks_name_the_array_and_sample():
     t, a = _pulse()
     tr = Trace(t, container=a)
     assert tr.channels == ("container",) and tr.rate == pytest.approx(1e4)
-    assert tr.impact_time() == pytest.approx(0.01, abs=3e-3)
+    # a smooth pulse has no sharp start: the impact is where it departs by 1 % of its peak
+    assert 0.004 < tr.impact_time() < 0.008
     with pytest.raises(ValueError, match=r"t \[s\] = .* at sample 5: not after"):
         Trace(np.r_[t[:5], t[4], t[6:]], container=a)
     bad = a.copy()
@@ -62,7 +63,7 @@ def test_read_trace_units_and_file_untouched(tmp_path):
     rows = [(f"{1e3 * ti:.3f}", f"{ai / G:.6f}", f"{ai:.6f}") for ti, ai in zip(t, a)]
     p = _write(tmp_path / "drop.csv", ["t [ms]", "container [g]", "payload (m/s^2)"], rows)
     before = hashlib.sha256(p.read_bytes()).hexdigest()
-    tr = read_trace(p)
+    tr = read_trace(p, convention="kinematic")
     assert hashlib.sha256(p.read_bytes()).hexdigest() == before  # only read
     np.testing.assert_allclose(tr.t, t, atol=1e-9)
     np.testing.assert_allclose(tr.container, a, rtol=1e-5, atol=1e-5)
@@ -70,13 +71,14 @@ def test_read_trace_units_and_file_untouched(tmp_path):
     # no unit in the header: the argument gives it, and a conflict is an error
     q = _write(tmp_path / "bare.csv", ["time", "container"],
                [(f"{ti:.6f}", f"{ai / G:.6f}") for ti, ai in zip(t, a)])
-    np.testing.assert_allclose(read_trace(q, unit="g").container, a, rtol=1e-5, atol=1e-5)
+    np.testing.assert_allclose(read_trace(q, convention="kinematic", unit="g").container, a,
+                               rtol=1e-5, atol=1e-5)
     with pytest.raises(ValueError, match="no unit; state it in the header"):
-        read_trace(q)
+        read_trace(q, convention="kinematic")
     with pytest.raises(ValueError, match="the header says 'g', unit = 'm/s\\^2'"):
-        read_trace(p, unit="m/s^2")
+        read_trace(p, convention="kinematic", unit="m/s^2")
     with pytest.raises(ValueError, match="unit = 'furlong'"):
-        read_trace(p, unit="furlong")
+        read_trace(p, convention="kinematic", unit="furlong")
 
 
 @pytest.mark.parametrize("edit, message", [
@@ -94,17 +96,18 @@ def test_read_trace_names_row_and_column(tmp_path, edit, message):
     rows = [(f"{ti:.6f}", f"{ai / G:.6f}", f"{ai / G:.6f}") for ti, ai in zip(t, a)]
     h, r = edit(header, rows)
     with pytest.raises(ValueError, match=message):
-        read_trace(_write(tmp_path / "bad.csv", h, r))
+        read_trace(_write(tmp_path / "bad.csv", h, r), convention="kinematic")
 
 
 def test_read_trace_missing_file_and_clipping(tmp_path):
     with pytest.raises(ValueError, match="cannot be read"):
-        read_trace(tmp_path / "none.csv")
+        read_trace(tmp_path / "none.csv", convention="kinematic")
     t, a = _pulse()
     a = np.minimum(a, 150.0)
     rows = [(f"{ti:.6f}", f"{ai:.6f}") for ti, ai in zip(t, a)]
     with pytest.raises(ValueError, match=r"clipped at 150 m/s\^2 \(\d+ equal samples from row "):
-        read_trace(_write(tmp_path / "clip.csv", ["t", "container [m/s^2]"], rows))
+        read_trace(_write(tmp_path / "clip.csv", ["t", "container [m/s^2]"], rows),
+                   convention="kinematic")
 
 
 # --- the sensor model ------------------------------------------------------------------
@@ -192,3 +195,147 @@ def test_posterior_samples_stay_in_the_bounds_and_around_the_fit(smooth_fit):
     assert lo - 5 * cal.stderr["alpha"] < cal.estimates["alpha"] < hi + 5 * cal.stderr["alpha"]
     with pytest.raises(ValueError, match="walkers = 4: need at least 2 x 3"):
         posterior(tr, cal, walkers=4)
+
+
+# --- conventions, files and honest fits (issue 21, items 3 and 4) ------------------------
+def _rows(t, a, scale=1.0, offset=0.0):
+    return [(f"{ti:.6f}", f"{(ai + offset) / scale:.6f}") for ti, ai in zip(t, a)]
+
+
+def test_read_trace_takes_the_convention_and_refuses_to_guess(tmp_path):
+    t, a = _pulse()
+    kin = _write(tmp_path / "kin.csv", ["t", "container [g]"], _rows(t, a, G))
+    acc = _write(tmp_path / "acc.csv", ["t", "container [g]"], _rows(t, a, G, offset=G))
+    with pytest.raises(ValueError, match="convention: how do the acceleration columns"):
+        read_trace(kin)
+    with pytest.raises(ValueError, match="convention = 'proper': unknown"):
+        read_trace(kin, convention="proper")
+    one = read_trace(kin, convention="kinematic")
+    two = read_trace(acc, convention="accelerometer")  # +1 g at rest, 0 in free fall
+    np.testing.assert_allclose(two.container, one.container, atol=1e-5 * G)
+    # an accelerometer's file read as kinematic: its free fall reads 0 g, and the impact
+    # search says so instead of placing the impact anywhere
+    wrong = read_trace(acc, convention="kinematic")
+    with pytest.raises(ValueError, match=r"read \+0.000 g, not the -1 g.*accelerometer"):
+        wrong.impact()
+
+
+@pytest.mark.parametrize("header, factor", [
+    ("container [G]", G), ("container [m/s\u00b2]", 1.0), ("container [ft/s^2]", 0.3048),
+    ("container (ft/s2)", 0.3048)])
+def test_read_trace_reads_every_stated_unit(tmp_path, header, factor):
+    t, a = _pulse()
+    p = _write(tmp_path / "u.csv", ["t", header], _rows(t, a, factor))
+    np.testing.assert_allclose(read_trace(p, convention="kinematic").container, a,
+                               rtol=1e-5, atol=1e-5 * G)
+
+
+def test_read_trace_heights_encodings_and_bad_files(tmp_path):
+    t, a = _pulse()
+    rows = [(f"{ti:.6f}", f"{ai / G:.6f}", f"{1000.0 * (0.15 - ti):.3f}") for ti, ai in zip(t, a)]
+    text = "\n".join([",".join(["t", "container [g]", "height [mm]"])]
+                     + [",".join(r) for r in rows]) + "\n"
+    for name, data in (("bom.csv", b"\xef\xbb\xbf" + text.encode()),
+                       ("utf16.csv", text.encode("utf-16")),
+                       ("latin1.csv", text.replace("height", "height").encode("latin-1"))):
+        p = tmp_path / name
+        p.write_bytes(data)
+        tr = read_trace(p, convention="kinematic")
+        np.testing.assert_allclose(tr.height, 0.15 - t, atol=1e-6)  # mm read as mm
+    latin = tmp_path / "note.csv"  # a Latin-1 byte in a column decel does not read
+    latin.write_bytes(text.replace("height [mm]", "height [mm],note").replace(
+        "\n", ",\xe9\n").encode("latin-1"))
+    assert read_trace(latin, convention="kinematic").height is not None
+    twice = _write(tmp_path / "twice.csv", ["t", "container [g]", "container [g]"],
+                   [(r[0], r[1], r[1]) for r in rows])
+    with pytest.raises(ValueError, match="twice.csv: column 'container' appears twice"):
+        read_trace(twice, convention="kinematic")
+    big = tmp_path / "big.csv"
+    big.write_text("t,container [g]\n0," + "1" * 200_000 + "\n")
+    with pytest.raises(ValueError, match="big.csv"):
+        read_trace(big, convention="kinematic")
+    import os
+    fifo = tmp_path / "pipe.csv"
+    os.mkfifo(fifo)
+    with pytest.raises(ValueError, match="not a regular file"):
+        read_trace(fifo, convention="kinematic")
+    with pytest.raises(ValueError, match="not a regular file"):
+        read_trace(tmp_path, convention="kinematic")
+
+
+def test_the_impact_is_found_from_the_free_fall_and_said_how():
+    tr = synthetic_trace(CONCRETE, t_end=0.02, noise=0.0015 * G, t_before=0.02, t0=0.003,
+                         seed=5)
+    imp = tr.impact()
+    assert abs(imp.time - 0.003) <= 3.0 / tr.rate
+    # the noise comes from the free fall, not from the rising edge
+    assert imp.noise == pytest.approx(0.0015 * G, rel=0.3)
+    assert imp.level == pytest.approx(-G, abs=0.01 * G) and "free fall" in imp.how
+    assert "10000 Hz" in tr.sampling() and "even steps" in tr.sampling()
+    late = synthetic_trace(CONCRETE, t_end=0.02, t_before=0.0, seed=5)  # starts at impact
+    with pytest.raises(ValueError, match="must start before the impact"):
+        late.impact()
+    with pytest.raises(ValueError, match="must start before the impact"):
+        calibrate(late, CONCRETE, fit=["K"])
+    uneven = Trace(np.cumsum(np.r_[0.0, np.full(199, 1e-4)]) * np.r_[1.0, np.ones(199)]
+                   + np.r_[np.zeros(100), np.full(100, 3e-5)], container=_pulse(200)[1])
+    assert uneven.uneven > 0.2 and "uneven steps" in uneven.sampling()
+
+
+def test_the_sensor_model_rejects_a_nan_impact_and_a_cutoff_above_nyquist():
+    t = np.linspace(-0.004, 0.03, 341)
+    with pytest.raises(ValueError, match=r"t0 \[s\] = nan"):
+        model_channels(CONCRETE, t, t0=float("nan"))
+    tr = synthetic_trace(CONCRETE, t_end=0.02, seed=0)
+    with pytest.raises(ValueError, match=r"cutoff \[Hz\] = 6000.0: at or above the Nyquist "
+                       "frequency 5000 Hz of the trace"):
+        calibrate(tr, CONCRETE, fit=["K"], cutoff=6000.0)
+
+
+def test_an_estimate_pinned_at_a_bound_is_not_a_success():
+    tr = synthetic_trace(SMOOTH, t_end=0.05, seed=2)
+    cal = calibrate(tr, SMOOTH.replace(A=20.0), fit=["A"], bounds={"A": (10.0, 40.0)},
+                    cutoff=2000.0, starts=4, refine=1)
+    assert cal.at_bound == ("A",) and not cal.success
+    assert "A = 10 [N s/m] at its lower bound" in cal.message  # the truth is 4.98
+
+
+def test_a_start_that_fails_to_run_is_infeasible_not_fatal():
+    tr = synthetic_trace(SMOOTH, t_end=0.03, seed=3)
+    # below K ~ 1e3 N/m the shell bottoms out: those Sobol points fail to run
+    cal = calibrate(tr, SMOOTH.replace(K=45000.0), fit=["K"], bounds={"K": (10.0, 2e5)},
+                    cutoff=2000.0, starts=16, refine=1)
+    assert cal.failed_starts > 0
+    assert cal.success and abs(cal.estimates["K"] - SMOOTH.K) < 3.0 * cal.stderr["K"]
+
+
+def test_correlated_residuals_widen_the_error_bars():
+    white = synthetic_trace(SMOOTH, t_end=0.05, t_before=0.02, seed=6)
+    cal_w = calibrate(white, SMOOTH.replace(K=50000.0), fit=["K"], cutoff=2000.0, starts=4,
+                      refine=1)
+    assert max(cal_w.autocorrelation.values()) < 0.2 and cal_w.stderr_inflation < 1.3
+    # the same noise passed through a low-pass: neighbouring samples share their error
+    from scipy.signal import butter, sosfiltfilt
+    sos = butter(2, 500.0, fs=white.rate, output="sos")
+    clean = model_channels(SMOOTH, white.t, cutoff=2000.0)
+    rng = np.random.default_rng(6)
+    red = {}
+    for c in clean:
+        e = sosfiltfilt(sos, rng.standard_normal(white.t.size))
+        red[c] = clean[c] + 0.5 * G * e / np.std(e)  # 0.5 g of red noise
+    cal_r = calibrate(Trace(white.t, **red), SMOOTH.replace(K=50000.0), fit=["K"],
+                      cutoff=2000.0, starts=4, refine=1)
+    assert min(cal_r.autocorrelation.values()) > 0.8 and cal_r.stderr_inflation > 3.0
+
+
+def test_the_posterior_fits_the_noise_scale(smooth_fit):
+    """The posterior marginalises each channel's noise: a calibration that assumed ten
+    times the noise gives the same posterior."""
+    from dataclasses import replace as dc_replace
+    tr, cal = smooth_fit
+    loud = dc_replace(cal, noise={c: 10.0 * n for c, n in cal.noise.items()})
+    a = posterior(tr, cal, walkers=6, steps=40, burn=15, seed=2, cutoff=2000.0)
+    b = posterior(tr, loud, walkers=6, steps=40, burn=15, seed=2, cutoff=2000.0)
+    wa = np.subtract(*a.interval("K", 0.9)[::-1])
+    wb = np.subtract(*b.interval("K", 0.9)[::-1])
+    assert wb == pytest.approx(wa, rel=0.5)

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, field, fields
 from types import MappingProxyType
 
 import emcee
@@ -35,7 +35,7 @@ from decel.solvers.drop import SolverError
 from decel.solvers.sweeps import sweep_points
 
 __all__ = ["model_channels", "synthetic_trace", "calibrate", "Calibration", "posterior",
-           "Posterior", "FILTER_ORDER", "T0_WINDOW"]
+           "Posterior", "FILTER_ORDER", "T0_WINDOW", "FAILED_RESIDUAL", "AT_BOUND"]
 
 FILTER_ORDER = 2  # order of the sensor's Butterworth low-pass [-]
 T0_WINDOW = 5e-3  # the impact instant is fitted within this distance of its first guess [s]
@@ -49,6 +49,12 @@ _POLISH_FEV = 400  # drops of the derivative-free polish [-]
 _SIMPLEX = 0.02  # size of the polish's start simplex, as a share of each search range [-]
 _T0_STEP = 0.25  # finite-difference step of the impact instant, in sample intervals [-]
 _NUMERIC = tuple(f.name for f in fields(DropParams) if f.name in UNITS)
+#: residual of every sample [noise units] for a candidate whose drop fails (bottoms out):
+#: the candidate is infeasible, its cost far above any drop that runs [-]
+FAILED_RESIDUAL = 1e3
+#: an estimate within this share of its search range (log where fitted in log) of a bound is
+#: pinned at it: not a success [-]
+AT_BOUND = 1e-3
 
 
 def _lowpass(a: np.ndarray, fs: float, cutoff: float | None) -> np.ndarray:
@@ -60,6 +66,16 @@ def _lowpass(a: np.ndarray, fs: float, cutoff: float | None) -> np.ndarray:
     return out
 
 
+def _check_cutoff(cutoff: float | None, fs: float, what: str) -> None:
+    """A low-pass below the Nyquist frequency ``fs / 2`` [Hz] of ``what``, or a ValueError."""
+    if cutoff is None:
+        return
+    cutoff = v.positive("cutoff", cutoff, "Hz")
+    if cutoff >= 0.5 * fs:
+        raise ValueError(f"cutoff [Hz] = {cutoff!r}: at or above the Nyquist frequency "
+                         f"{0.5 * fs:.6g} Hz of {what}; a sensor's low-pass lies below it")
+
+
 def _grid(t: np.ndarray) -> np.ndarray:
     """A uniform grid over ``t``, :data:`_FINE` points per sample interval (at most 0.1 ms)."""
     dt = float(np.median(np.diff(t)))
@@ -69,10 +85,11 @@ def _grid(t: np.ndarray) -> np.ndarray:
 
 
 def _fine_series(points: Sequence[DropParams], tau: np.ndarray, variant: str,
-                 channels: Sequence[str]) -> np.ndarray:
+                 channels: Sequence[str], strict: bool = True) -> np.ndarray:
     """Accelerations [m/s^2] of each drop on the grid ``tau`` (time since impact), shape
     ``(len(points), len(channels), tau.size)``: ``-g`` before the impact, the integrator's
-    dense output after it (smooth in the parameters: no interpolation of adaptive steps)."""
+    dense output after it (smooth in the parameters: no interpolation of adaptive steps).
+    A drop that fails raises :class:`SolverError` if ``strict``, else its rows are NaN."""
     out = np.empty((len(points), len(channels), tau.size))
     after = tau >= 0.0
     for i, p in enumerate(points):
@@ -84,13 +101,14 @@ def _fine_series(points: Sequence[DropParams], tau: np.ndarray, variant: str,
         t_eval = np.concatenate([[0.0], t_eval])
     s = sweep_points(list(points), t_end=float(t_eval[-1]), variant=variant, t_eval=t_eval,
                      workers=1 if len(points) == 1 else None)
-    bad = [str(x) for x in s.status if x != "success"]
-    if bad:
-        raise SolverError(f"model drop failed: {bad[0]}")
+    failed = np.array([x != "success" for x in s.status])
+    if strict and failed.any():
+        raise SolverError(f"model drop failed: {s.status[int(np.argmax(failed))]}")
     keys = {"container": "Zddot", "payload": "payload_acceleration"}
     skip = t_eval.size - int(np.count_nonzero(after))
     for j, c in enumerate(channels):
         out[:, j, after] = np.asarray(s.series[keys[c]])[:, skip:]
+    out[failed] = np.nan
     return out
 
 
@@ -153,8 +171,11 @@ def model_channels(params: DropParams, t, *, t0: float = 0.0, cutoff: float | No
     channels = tuple(channels)
     for c in channels:
         v.choice("channel", c, CHANNELS)
+    if not math.isfinite(t0):
+        raise ValueError(f"t0 [s] = {t0!r}: the impact instant must be finite")
     t = np.asarray(t, dtype=float)
     grid = _grid(t)
+    _check_cutoff(cutoff, 1.0 / (grid[1] - grid[0]), "the model's fine grid")
     rec = _record(_fine_series([params], grid - t0, variant, channels), grid, t, cutoff)[0]
     return {c: rec[j] for j, c in enumerate(channels)}
 
@@ -225,7 +246,8 @@ class Calibration:
         The fitted fields, in the order of ``correlation``.
     estimates, stderr : mapping of str to float
         Field -> estimate and its standard error [the field's unit], from the Jacobian at the
-        optimum and the residual variance.
+        optimum and the residual variance, widened by ``stderr_inflation`` for correlated
+        residuals.
     correlation : numpy.ndarray
         Correlation matrix of the estimates [-], in the order of ``fit``: entries near +-1
         mark parameters the trace cannot tell apart.
@@ -241,9 +263,21 @@ class Calibration:
         Model drops run by the search (global points, and per local step the residual and
         the Jacobian's columns) [-].
     success : bool
-        Whether ``least_squares`` reported convergence.
+        Whether ``least_squares`` reported convergence and no estimate is pinned at a bound.
     message : str
-        Its message.
+        Its message, or why the fit is not a success.
+    at_bound : tuple of str
+        The fields whose estimate lies within :data:`AT_BOUND` of its search range of a
+        bound (then ``success`` is False).
+    autocorrelation : mapping of str to float
+        Channel -> lag-one autocorrelation of its residuals [-] (0 for white noise).
+    stderr_inflation : float
+        The factor ``sqrt((1 + rho) / (1 - rho))`` of the most correlated channel's
+        ``rho`` (at least 1) the standard errors were widened by [-].
+    failed_starts : int
+        Global start points whose drop failed to run, scored infeasible [-].
+    impact : str
+        How the impact instant was found (:meth:`decel.fit.trace.Trace.impact`).
     """
 
     params: DropParams
@@ -259,6 +293,11 @@ class Calibration:
     nfev: int
     success: bool
     message: str
+    at_bound: tuple[str, ...] = ()
+    autocorrelation: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    stderr_inflation: float = 1.0
+    failed_starts: int = 0
+    impact: str = ""
 
     def relative_stderr(self) -> dict[str, float]:
         """Field -> standard error over the estimate's magnitude [-] (inf for 0)."""
@@ -308,13 +347,12 @@ def _check_fit(params: DropParams, fit, bounds) -> tuple[tuple[str, ...], np.nda
     return names, x0, lo, hi
 
 
-def _noise(trace: Trace, name: str, t_guess: float) -> float:
+def _noise(trace: Trace, name: str) -> float:
+    """The channel's noise [m/s^2]: the pre-impact free fall's (:meth:`Trace.impact`, robust
+    to the rising edge), at least a ten-thousandth of the channel's peak."""
     a = getattr(trace, name)
-    before = trace.t < t_guess - 1.0 / trace.rate
     floor = _NOISE_FLOOR * float(np.max(np.abs(a + G)))
-    if np.count_nonzero(before) >= _FREE_FALL_SAMPLES:
-        return max(float(np.std(a[before] + G)), floor)
-    return floor
+    return max(trace.impact(name).noise, floor)
 
 
 class _Problem:
@@ -341,14 +379,23 @@ class _Problem:
     def records(self, xs, t0, t=None):
         """Recorded channels of the drops ``xs`` at the trace's times (or ``t``)."""
         series = _fine_series([self.drop(x) for x in xs], self.grid - t0, self.variant,
-                              self.trace.channels)
-        return _record(series, self.grid, self.trace.t if t is None else t, self.cutoff)
+                              self.trace.channels, strict=False)
+        out = np.full(series.shape[:-1] + (self.trace.t.size if t is None else len(t),),
+                      np.nan)
+        ok = ~np.isnan(series).any(axis=(1, 2))
+        if ok.any():
+            out[ok] = _record(series[ok], self.grid, self.trace.t if t is None else t,
+                              self.cutoff)
+        return out
 
     def residuals(self, w):
         key = tuple(np.asarray(w, dtype=float).tolist())
         if key != getattr(self, "_key", None):
             rec = self.records([self.to_x(w[:-1])], w[-1])[0]
-            self._key, self._res = key, ((self.data - rec) / self.scale).ravel()
+            res = ((self.data - rec) / self.scale).ravel()
+            if not np.all(np.isfinite(res)):  # the drop failed: infeasible, not fatal
+                res = np.full(res.shape, FAILED_RESIDUAL)
+            self._key, self._res = key, res
         return self._res
 
     def jacobian(self, w):
@@ -367,10 +414,19 @@ class _Problem:
         J = np.empty((f0.size, w.size))
         for i, h in enumerate(steps):
             J[:, i] = (((self.data - rec[i]) / self.scale).ravel() - f0) / h
+        J[~np.isfinite(J)] = 0.0  # a neighbour that fails carries no slope
         dt = _T0_STEP / self.trace.rate  # a later impact shifts the record: r(t) -> r(t - dt)
         shifted = self.records([self.to_x(u)], t0, t=self.trace.t - dt)[0]
         J[:, -1] = (((self.data - shifted) / self.scale).ravel() - f0) / dt
+        J[~np.isfinite(J)] = 0.0
         return J
+
+
+def _lag1(r: np.ndarray) -> float:
+    """Lag-one autocorrelation [-] of the residuals ``r``."""
+    r = np.asarray(r, dtype=float) - float(np.mean(r))
+    den = float(r @ r)
+    return float(r[1:] @ r[:-1]) / den if den > 0.0 else 0.0
 
 
 def _simplex(w: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -389,10 +445,14 @@ def calibrate(trace: Trace, params: DropParams, *, fit: Sequence[str],
     """Fit fields of ``params`` (and the impact instant) to a measured ``trace``.
 
     The model is :func:`model_channels` on the trace's own samples; each channel's residual
-    is weighted by its noise (the spread of its free-fall samples before the impact, or a
-    thousandth of its peak without them). The impact instant ``t0`` is a nuisance parameter
-    started at the trace's :meth:`~decel.fit.trace.Trace.impact_time` and kept within
-    :data:`T0_WINDOW` of it. The search is global, then local: ``starts`` scrambled Sobol
+    is weighted by its noise (the robust spread of its free-fall samples before the impact,
+    :meth:`~decel.fit.trace.Trace.impact`; a trace must start before the impact). A start
+    point whose drop fails to run (the shell bottoms out) is scored infeasible, not fatal. An
+    estimate pinned at a bound makes the fit no success (``at_bound``, ``message``), and the
+    error bars are widened when the residuals are correlated (``stderr_inflation``). The
+    impact instant ``t0`` is a nuisance parameter started where the model's onset lines up
+    with the trace's (:func:`~decel.fit.trace.onset`) and kept within :data:`T0_WINDOW` of it.
+    The search is global, then local: ``starts`` scrambled Sobol
     points over the bounds (and the start itself) are run in one batched call, and
     :func:`scipy.optimize.least_squares` (trust region reflective, bounded; fields with a
     positive lower bound are fitted in log) refines the ``refine`` best of them; the drop
@@ -432,8 +492,11 @@ def calibrate(trace: Trace, params: DropParams, *, fit: Sequence[str],
     Raises
     ------
     ValueError
-        For a ``trace`` that is not a Trace, an unknown or repeated field, bad bounds, or a
-        start outside them.
+        For a ``trace`` that is not a Trace or holds no pre-impact free fall, an unknown or
+        repeated field, bad bounds, a start outside them, or a ``cutoff`` at or above the
+        trace's Nyquist frequency.
+    SolverError
+        If the start drop, or every start point, fails to run.
 
     Examples
     --------
@@ -448,11 +511,17 @@ def calibrate(trace: Trace, params: DropParams, *, fit: Sequence[str],
         raise ValueError(f"trace = {type(trace).__name__} object: must be a decel.fit.Trace")
     v.choice("variant", variant, VARIANTS)
     names, x0, lo, hi = _check_fit(params, fit, bounds)
-    t_guess = trace.impact_time()
-    noise = {c: _noise(trace, c, t_guess) for c in trace.channels}
+    _check_cutoff(cutoff, trace.rate, "the trace")
+    first = trace.impact()  # a trace must start in free fall, before the impact
+    t_guess = onset(trace.t, getattr(trace, trace.channels[0]))
+    noise = {c: _noise(trace, c) for c in trace.channels}
     prob = _Problem(trace, params, names, lo, hi, cutoff, variant, noise)
     # start the impact instant where the model's own onset lines up with the trace's
-    t0_start = t_guess - onset(trace.t, prob.records([x0], 0.0)[0][0])
+    start_rec = prob.records([x0], 0.0)[0][0]
+    if not np.all(np.isfinite(start_rec)):
+        raise SolverError(f"the start drop fails to run (the shell bottoms out): params "
+                          f"{dict(zip(names, x0.tolist()))}")
+    t0_start = t_guess - onset(trace.t, start_rec)
     starts, refine = int(starts), int(refine)
     if starts < 0 or refine < 1:
         raise ValueError(f"starts = {starts}, refine = {refine}: need starts >= 0, refine >= 1")
@@ -463,6 +532,11 @@ def calibrate(trace: Trace, params: DropParams, *, fit: Sequence[str],
         cand += list(u_lo + unit * (u_hi - u_lo))
     rec = prob.records([prob.to_x(u) for u in cand], t0_start)
     costs = [float(np.sum(((prob.data - r) / prob.scale) ** 2)) for r in rec]
+    costs = [c if math.isfinite(c) else math.inf for c in costs]  # a failed drop: infeasible
+    failed = int(sum(not math.isfinite(c) for c in costs))
+    if failed == len(costs):
+        raise SolverError(f"every one of the {len(costs)} start points fails to run (the "
+                          "shell bottoms out); narrow the bounds")
     order = np.argsort(costs)[:refine]
     w_lo = np.append(u_lo, t0_start - T0_WINDOW)
     w_hi = np.append(u_hi, t0_start + T0_WINDOW)
@@ -502,13 +576,28 @@ def calibrate(trace: Trace, params: DropParams, *, fit: Sequence[str],
     cov_u = s2 * np.linalg.pinv(JTJ, rcond=1e-13, hermitian=True)
     scale = np.append(np.where(prob.log, x, 1.0), t_unit)
     cov = cov_u * np.outer(scale, scale)
-    se = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    se_white = np.sqrt(np.clip(np.diag(cov), 0.0, None))
     with np.errstate(divide="ignore", invalid="ignore"):
-        corr = cov / np.outer(se, se)
+        corr = cov / np.outer(se_white, se_white)
     corr = corr[:-1, :-1]
     fitted = prob.drop(x)
     rec = prob.records([x], sol.x[-1])[0]
     model = {c: rec[j] for j, c in enumerate(trace.channels)}
+    # correlated residuals carry less information than white ones: widen the error bars by
+    # the AR(1) factor sqrt((1 + rho) / (1 - rho)) of the most correlated channel
+    rho = {c: _lag1(getattr(trace, c) - model[c]) for c in trace.channels}
+    worst = max(max(rho.values()), 0.0)
+    inflation = math.sqrt((1.0 + worst) / (1.0 - worst)) if worst < 1.0 else math.inf
+    se = se_white * inflation
+    frac = (sol.x[:-1] - u_lo) / (u_hi - u_lo)
+    pinned = tuple(n for n, f in zip(names, frac) if f <= AT_BOUND or f >= 1.0 - AT_BOUND)
+    success, message = bool(sol.success), str(sol.message)
+    if pinned:
+        where = ", ".join(f"{n} = {x[names.index(n)]:.6g} [{UNITS[n]}] at its "
+                          + ("lower" if frac[names.index(n)] <= AT_BOUND else "upper")
+                          + " bound" for n in pinned)
+        success, message = False, (f"not a fit: {where}; the optimum may lie beyond it "
+                                   "(widen the bounds), and its error bar means nothing there")
     return Calibration(
         params=fitted, fit=names,
         estimates=MappingProxyType({n: float(val) for n, val in zip(names, x)}),
@@ -516,7 +605,9 @@ def calibrate(trace: Trace, params: DropParams, *, fit: Sequence[str],
         correlation=corr, t0=float(sol.x[-1]), t0_stderr=float(se[-1]),
         residuals=MappingProxyType({c: getattr(trace, c) - model[c] for c in trace.channels}),
         noise=MappingProxyType(noise), condition=float(np.linalg.cond(JTJ)),
-        nfev=nfev, success=bool(sol.success), message=str(sol.message))
+        nfev=nfev, success=success, message=message, at_bound=pinned,
+        autocorrelation=MappingProxyType(rho), stderr_inflation=inflation,
+        failed_starts=failed, impact=first.how)
 
 
 @dataclass(frozen=True)
@@ -564,10 +655,12 @@ def posterior(trace: Trace, result: Calibration, *, walkers: int = 12, steps: in
               variant: str = "consistent") -> Posterior:
     """Sample the fitted fields' posterior by ``emcee`` (affine-invariant ensemble sampler).
 
-    The likelihood is Gaussian with each channel's noise of ``result`` (its residual rms
-    would serve as well); the prior is uniform within the bounds (as in :func:`calibrate`);
-    the impact instant is held at ``result.t0``. Every evaluation is one drop, so this takes
-    ``walkers * steps`` drops.
+    The likelihood is Gaussian with an unknown noise scale per channel, marginalised with
+    Jeffreys' prior ``1/sigma``: ``log L = -sum_c (n_c / 2) log(sum_i r_ci^2)`` over each
+    channel's ``n_c`` residuals, so the posterior's width follows the misfit the model
+    actually leaves, not an assumed noise; the prior on the fields is uniform within the
+    bounds (as in :func:`calibrate`); the impact instant is held at ``result.t0``. Every
+    evaluation is one drop, so this takes ``walkers * steps`` drops.
 
     Parameters
     ----------
@@ -600,11 +693,14 @@ def posterior(trace: Trace, result: Calibration, *, walkers: int = 12, steps: in
         raise ValueError(f"burn = {burn}: must lie in [0, steps = {steps})")
     prob = _Problem(trace, result.params, names, lo, hi, cutoff, variant, dict(result.noise))
 
+    n_chan = len(trace.channels)
+
     def log_prob(x):
         if np.any(x < lo) or np.any(x > hi):
             return -np.inf
-        r = prob.residuals(np.append(prob.to_u(x), result.t0))
-        return -0.5 * float(r @ r)
+        r = prob.residuals(np.append(prob.to_u(x), result.t0)).reshape(n_chan, -1)
+        ssr = np.sum(r * r, axis=1)
+        return float(-0.5 * r.shape[1] * np.sum(np.log(ssr)))
 
     rng = np.random.default_rng(seed)
     best = np.array([result.estimates[n] for n in names])

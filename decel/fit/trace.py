@@ -7,7 +7,11 @@ container and/or of the payload [m/s^2], optionally a camera track of the contai
 CSV layout: one header line, then one sample per line. The time column is ``t`` or ``time``
 (in s, or ``ms`` if its header says so, e.g. ``t [ms]``); the acceleration columns are
 ``container`` and/or ``payload``, their unit given in the header (``container [g]``,
-``payload (m/s^2)``) or by the ``unit`` argument; ``height`` (m) is optional.
+``payload (m/s^2)``, ``ft/s^2``) or by the ``unit`` argument; ``height`` is optional (m, or
+``mm`` / ``cm`` if its header says so). :func:`read_trace` takes the sensor's convention
+(``"accelerometer"``: +1 g at rest, 0 in free fall; or ``"kinematic"``) and refuses to guess;
+a trace must start before the impact, which :meth:`Trace.impact` finds from the pre-impact
+free fall (and says how).
 
 Examples
 --------
@@ -23,21 +27,35 @@ from __future__ import annotations
 import csv
 import math
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 from decel.constants import G
 
-__all__ = ["Trace", "read_trace", "onset", "CHANNELS", "UNIT_FACTORS", "MIN_SAMPLES",
-           "CLIP_RUN", "ONSET_SHARE"]
+__all__ = ["Trace", "Impact", "read_trace", "onset", "CHANNELS", "UNIT_FACTORS",
+           "HEIGHT_FACTORS", "CONVENTIONS", "MIN_SAMPLES", "CLIP_RUN", "ONSET_SHARE"]
 
 #: the acceleration channels a trace can carry
 CHANNELS = ("container", "payload")
 #: accepted acceleration units -> factor to m/s^2
-UNIT_FACTORS = {"g": G, "m/s^2": 1.0, "m/s2": 1.0, "m s^-2": 1.0}
+UNIT_FACTORS = {"g": G, "G": G, "m/s^2": 1.0, "m/s2": 1.0, "m/s\u00b2": 1.0, "m s^-2": 1.0,
+                "ft/s^2": 0.3048, "ft/s2": 0.3048, "ft/s\u00b2": 0.3048}
+#: accepted height units -> factor to m (a height column without a unit is in m)
+HEIGHT_FACTORS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3}
+#: how a file's acceleration columns read: "accelerometer" (proper acceleration, the specific
+#: force: +1 g at rest, about 0 in free fall) or "kinematic" (the body's acceleration: 0 at
+#: rest, -1 g in free fall, what decel's model and Trace use)
+CONVENTIONS = ("accelerometer", "kinematic")
 _TIME_FACTORS = {"s": 1.0, "ms": 1e-3}
+_UNEVEN = 0.01  # sample steps that differ from their median by more than this are uneven [-]
+_FREE_FALL_SAMPLES = 10  # pre-impact samples needed to find the impact from the free fall [-]
+_ONSET_SIGMAS = 8.0  # the impact: the first departure from free fall above this many sigma [-]
+_FREE_FALL_TOL = 0.3 * G  # a pre-impact level this far from -g is not free fall [m/s^2]
+_ONSET_FLOOR = 0.01  # ... and above this share of its largest departure (noise-free traces) [-]
 MIN_SAMPLES = 20  # fewest samples of a usable trace [-]
 CLIP_RUN = 3  # this many equal samples at a channel's largest |value| mean a clipped sensor [-]
 _MIN_PEAK = 2.0 * G  # an impact lifts |a| at least this far above free fall [m/s^2]
@@ -62,6 +80,31 @@ def onset(t, a) -> float:
     """
     dev = np.abs(np.asarray(a, dtype=float) + G)
     return float(np.asarray(t)[int(np.argmax(dev > ONSET_SHARE * dev.max()))])
+
+
+class Impact(NamedTuple):
+    """How :meth:`Trace.impact` found the impact instant.
+
+    Attributes
+    ----------
+    time : float
+        The impact instant [s]: the first sample of the departure from free fall that leads
+        to the impact's peak.
+    level : float
+        The pre-impact free-fall level [m/s^2] (about ``-g`` for a kinematic trace).
+    noise : float
+        The pre-impact noise, 1.4826 times the median absolute deviation [m/s^2].
+    samples : int
+        Pre-impact samples the level and the noise come from [-].
+    how : str
+        The rule, in words, with its numbers.
+    """
+
+    time: float
+    level: float
+    noise: float
+    samples: int
+    how: str
 
 
 def _array(name: str, x, unit: str) -> np.ndarray:
@@ -179,10 +222,79 @@ class Trace:
         """Mean sampling rate [Hz]."""
         return (self.t.size - 1) / self.duration
 
+    @property
+    def uneven(self) -> float:
+        """Largest relative deviation of a sample step from the median step [-]."""
+        dt = np.diff(self.t)
+        med = float(np.median(dt))
+        return float(np.max(np.abs(dt - med)) / med)
+
+    def sampling(self) -> str:
+        """The sampling in words: samples, mean rate [Hz], and whether the steps are even
+        (steps more than 1 % from the median are flagged)."""
+        flag = (f"uneven steps (up to {100 * self.uneven:.1f} % from the median)"
+                if self.uneven > _UNEVEN else "even steps")
+        return f"{self.t.size} samples over {self.duration:.4g} s at {self.rate:.6g} Hz, {flag}"
+
+    def impact(self, channel: str | None = None) -> Impact:
+        """Find the impact instant from the pre-impact free fall, and say how.
+
+        The samples before the coarse onset (:func:`onset`, of whichever channel departs
+        first) are the free fall; their first half gives its level (median) and noise
+        (1.4826 MAD), and the impact is the first sample of the departure from that level by
+        more than 8 noise units (and 1 % of the largest departure) that leads to the peak.
+
+        Parameters
+        ----------
+        channel : str or None, optional
+            ``"container"`` or ``"payload"``; default the container's if present, else the
+            payload's.
+
+        Returns
+        -------
+        Impact
+            The instant [s], the free-fall level and noise [m/s^2], and the rule.
+
+        Raises
+        ------
+        ValueError
+            If the trace holds fewer than 20 pre-impact samples (it must start before the
+            impact), or its pre-impact level is not free fall (``-g`` within 0.3 g: is the
+            trace an accelerometer's reading, +1 g at rest and 0 in free fall?).
+        """
+        name = channel or self.channels[0]
+        a = getattr(self, name) if name in CHANNELS else None
+        if a is None:
+            raise ValueError(f"channel = {channel!r}: not in this trace ({self.channels})")
+        # the free fall ends where the first channel departs from it (the container's
+        # onset precedes the payload's, which the springs delay)
+        i1 = min(int(np.searchsorted(self.t, onset(self.t, getattr(self, c))))
+                 for c in self.channels)
+        quiet = a[: i1 // 2]
+        if quiet.size < _FREE_FALL_SAMPLES:
+            raise ValueError(f"{name}: {i1} samples before the impact (at "
+                             f"{float(self.t[i1]):.6g} s); at least "
+                             f"{2 * _FREE_FALL_SAMPLES} of free fall are needed to find the "
+                             "impact: the trace must start before the impact")
+        level = float(np.median(quiet))
+        noise = 1.4826 * float(np.median(np.abs(quiet - level)))
+        if abs(level + G) > _FREE_FALL_TOL:
+            raise ValueError(f"{name}: the pre-impact samples read {level / G:+.3f} g, not the "
+                             "-1 g of free fall; an accelerometer reads about 0 g in free "
+                             "fall and +1 g at rest (read_trace(..., convention="
+                             "'accelerometer') converts it)")
+        threshold = max(_ONSET_SIGMAS * noise, _ONSET_FLOOR * float(np.max(np.abs(a - level))))
+        i = i1
+        while i > 0 and abs(a[i - 1] - level) > threshold:
+            i -= 1
+        how = (f"first sample of the departure from the pre-impact free fall (level "
+               f"{level / G:+.4f} g, noise {noise / G:.2g} g over {quiet.size} samples) by "
+               f"more than {_ONSET_SIGMAS:g} noise units, on the {name} channel")
+        return Impact(time=float(self.t[i]), level=level, noise=noise, samples=quiet.size,
+                      how=how)
+
     def impact_time(self, channel: str | None = None) -> float:
-        """The impact instant [s]: the first sample whose acceleration departs from free fall
-        by more than :data:`ONSET_SHARE` of its largest departure (:func:`onset`);
-        ``channel``: default the container's if present, else the payload's.
+        """The impact instant [s] of :meth:`impact`.
 
         Parameters
         ----------
@@ -194,11 +306,7 @@ class Trace:
         float
             A sample time [s].
         """
-        name = channel or self.channels[0]
-        a = getattr(self, name) if name in CHANNELS else None
-        if a is None:
-            raise ValueError(f"channel = {channel!r}: not in this trace ({self.channels})")
-        return onset(self.t, a)
+        return self.impact(channel).time
 
 
 def _header_unit(header: str) -> tuple[str, str | None]:
@@ -209,28 +317,52 @@ def _header_unit(header: str) -> tuple[str, str | None]:
     return m.group(1).lower(), (m.group(2).strip() if m.group(2) else None)
 
 
-def read_trace(path, *, unit: str | None = None) -> Trace:
+def _decode(path: Path, raw: bytes) -> tuple[str, str]:
+    """The file's text and the encoding it was read in: a byte-order mark decides (UTF-8,
+    UTF-16), else UTF-8, else Latin-1 (which reads any byte)."""
+    for bom, enc in ((b"\xef\xbb\xbf", "utf-8-sig"), (b"\xff\xfe", "utf-16"),
+                     (b"\xfe\xff", "utf-16")):
+        if raw.startswith(bom):
+            try:
+                return raw.decode(enc), enc
+            except UnicodeDecodeError as err:
+                raise ValueError(f"{path.name}: not valid {enc} after its byte-order mark "
+                                 f"(byte {err.start})") from None
+    try:
+        return raw.decode("utf-8"), "utf-8"
+    except UnicodeDecodeError:
+        return raw.decode("latin-1"), "latin-1"
+
+
+def read_trace(path, *, convention: str | None = None, unit: str | None = None) -> Trace:
     """Read a measured drop from a CSV file (layout in the module docstring).
 
     Parameters
     ----------
     path : str or os.PathLike
-        The CSV file; it is only read.
+        The CSV file (a regular file; it is only read). UTF-8 with or without a byte-order
+        mark, UTF-16 with one, or Latin-1.
+    convention : str
+        How the acceleration columns read (:data:`CONVENTIONS`), required: ``"accelerometer"``
+        (the sensor's proper acceleration: +1 g at rest, about 0 g in free fall; ``g`` is
+        subtracted) or ``"kinematic"`` (the body's acceleration, -1 g in free fall).
     unit : str or None, optional
-        Unit of the acceleration columns (``"g"`` or ``"m/s^2"``) when the header does not
-        state it; a unit in the header wins over no unit, a different one is an error.
+        Unit of the acceleration columns (:data:`UNIT_FACTORS`: ``"g"``, ``"m/s^2"``,
+        ``"ft/s^2"`` ...) when the header does not state it; a unit in the header wins over
+        no unit, a different one is an error.
 
     Returns
     -------
     Trace
-        The samples in SI units (accelerations in m/s^2, time in s).
+        The samples in SI units (kinematic accelerations in m/s^2, time in s, height in m).
 
     Raises
     ------
     ValueError
-        Naming the file, column and row: no time column, no acceleration column, an unknown
-        or conflicting unit, a cell that is not a number, NaN, time not increasing, clipped
-        samples, a trace too short or without an impact.
+        Naming the file, column and row: no convention, a file that is not a regular file or
+        cannot be read, no time column, no acceleration column, a column twice, an unknown or
+        conflicting unit, a cell that is not a number or too long, NaN, time not increasing,
+        clipped samples, a trace too short or without an impact.
 
     Examples
     --------
@@ -241,22 +373,46 @@ def read_trace(path, *, unit: str | None = None) -> Trace:
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = os.path.join(d, "drop.csv")
     ...     _ = open(p, "w").write("\\n".join(rows))
-    ...     tr = read_trace(p)
+    ...     tr = read_trace(p, convention="kinematic")
     >>> round(tr.duration, 4), round(float(tr.container.max()) / 9.81, 1)
     (0.0399, 39.0)
     """
     path = Path(path)
+    if convention is None:
+        raise ValueError(f"convention: how do the acceleration columns of {path.name} read? "
+                         "Pass convention='accelerometer' (a sensor's reading: +1 g at rest, "
+                         "about 0 g in free fall) or 'kinematic' (-1 g in free fall); decel "
+                         "does not guess")
+    if convention not in CONVENTIONS:
+        raise ValueError(f"convention = {convention!r}: unknown; known: "
+                         f"{', '.join(CONVENTIONS)}")
     if unit is not None and unit not in UNIT_FACTORS:
         raise ValueError(f"unit = {unit!r}: unknown; known: {', '.join(UNIT_FACTORS)}")
     try:
-        with path.open(newline="") as fh:
-            rows = list(csv.reader(fh))
+        mode = path.stat().st_mode
     except OSError as err:
         raise ValueError(f"path = {str(path)!r}: cannot be read ({err.strerror})") from None
+    if not stat.S_ISREG(mode):
+        raise ValueError(f"path = {str(path)!r}: not a regular file (a directory, a pipe or a "
+                         "device); a trace is read from a file")
+    try:
+        raw = path.read_bytes()
+    except OSError as err:
+        raise ValueError(f"path = {str(path)!r}: cannot be read ({err.strerror})") from None
+    text, _ = _decode(path, raw)
+    try:
+        rows = list(csv.reader(text.splitlines()))
+    except csv.Error as err:
+        raise ValueError(f"{path.name}: not a readable CSV file ({err})") from None
+    rows = [r for r in rows if r]
     if len(rows) < 2:
         raise ValueError(f"{path.name}: no data rows below the header")
     header = [_header_unit(h) for h in rows[0]]
     names = [h[0] for h in header]
+    for i, n in enumerate(names):
+        if n in names[:i]:
+            raise ValueError(f"{path.name}: column {n!r} appears twice in the header "
+                             f"{rows[0]} (columns {names.index(n) + 1} and {i + 1})")
     time_col = next((i for i, n in enumerate(names) if n in ("t", "time")), None)
     if time_col is None:
         raise ValueError(f"{path.name}: no time column ('t' or 'time') in the header {rows[0]}")
@@ -306,8 +462,16 @@ def read_trace(path, *, unit: str | None = None) -> Trace:
             raise ValueError(f"{path.name}, column {rows[0][names.index(name)]!r}: no unit; "
                              "state it in the header ('container [g]') or pass unit=")
         data[name] = data[name] * UNIT_FACTORS[chosen]
+        if convention == "accelerometer":
+            data[name] = data[name] - G  # specific force -> the body's acceleration
         _check_clipped(f"{path.name}, column {rows[0][names.index(name)]!r}", data[name],
                        rows=row_numbers)
+    if "height" in data:
+        h_unit = header[names.index("height")][1] or "m"
+        if h_unit not in HEIGHT_FACTORS:
+            raise ValueError(f"{path.name}, column {rows[0][names.index('height')]!r}: unit "
+                             f"{h_unit!r} unknown; known: {', '.join(HEIGHT_FACTORS)}")
+        data["height"] = data["height"] * HEIGHT_FACTORS[h_unit]
     try:
         return Trace(data["t"], container=data.get("container"), payload=data.get("payload"),
                      height=data.get("height"))
