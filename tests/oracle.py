@@ -130,6 +130,7 @@ class _Drop:
         for name in ("M", "m", "k", "l0", "l1", "L0", "a", "b", "c", "e_c", "K", "A", "B",
                      "Delta", "Ba", "alpha", "delta", "V0", "gap", "g", "k_wall", "c_wall"):
             setattr(self, name, float(getattr(p, name)))
+        self.linear = getattr(p, "suspension", "cross") == "linear"
         self.restitution = p.wall_law == "restitution"
         self.chi = restitution_chi(p.wall_restitution) if self.restitution else 0.0
         self.has_payload = bool(p.payload)
@@ -159,12 +160,17 @@ class _Drop:
         return u2(e) - u2(self.e_c) + u1(self.e_c)
 
     def spring(self, z):
-        """Force of the four springs on the payload [N], upward positive."""
+        """Force of the suspension on the payload [N], upward positive: the four springs, or
+        one linear spring."""
+        if self.linear:
+            return -self.k * z
         s = math.hypot(z, self.l1)
         return -4.0 * self.k * z * (1.0 - self.l0 / s)
 
     def spring_energy(self, z):
         """Their potential [J], zero at ``z = 0``."""
+        if self.linear:
+            return 0.5 * self.k * z * z
         s = math.hypot(z, self.l1)
         return 2.0 * self.k * ((s - self.l0) ** 2 - (self.l1 - self.l0) ** 2)
 
@@ -355,6 +361,8 @@ class _Drop:
     def z_equilibrium(self):
         """Static payload position [m]: the root of ``f(z) = m g`` below the centre."""
         target = self.m * self.g
+        if self.linear:
+            return -target / self.k
         lo = -self.l1
         while self.spring(lo) < target:
             lo *= 2.0

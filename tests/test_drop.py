@@ -671,3 +671,20 @@ def test_a_floor_strike_on_the_ground_goes_into_the_ground():
     strike = integral(floor)
     assert strike > 0.05 * scale  # the strike's impulse is not negligible
     assert abs(momentum[-1] - momentum[0] - (integral(external) - strike)) > 0.04 * scale
+
+
+def test_a_linear_spring_oscillates_at_its_closed_form_in_free_flight():
+    """Suspension "linear" (issue 21): in free flight gravity cancels from the relative
+    motion, so a payload released at its static equilibrium -m g / k oscillates about 0 as
+    z = -(m g / k) cos(w t), w = sqrt(k (M + m) / (M m)); its linearization has ks = k."""
+    from decel.model.linearize import linear_stiffnesses
+
+    p = decel.presets["energy-balance"].replace(suspension="linear", k=1700.0, gap=5.0,
+                                                alpha=0.0, delta=0.0)
+    r = simulate(p, t_end=0.2, rtol=1e-11, max_step=1e-3)
+    assert not any(e.kind == "touch" for e in r.events)
+    w = math.sqrt(p.k * (p.M + p.m) / (p.M * p.m))
+    np.testing.assert_allclose(r.z, -(p.m * p.g / p.k) * np.cos(w * r.t), atol=1e-9)
+    assert linear_stiffnesses(p.replace(gap=0.0))[1] == pytest.approx(p.k)
+    with pytest.raises(ValueError, match="suspension"):
+        p.replace(suspension="leaf")

@@ -64,6 +64,11 @@ EXTRA = {
     # the container sticks on the ground (Delta = 2600 N) and is released at rest: it moves
     # off, up (z-turn at 0.0441041 s, lift at 0.045477 s)
     "stuck-release": _BASE.replace(Delta=2600.0, delta=40.0, k=6500.0, A=80.0, V0=4.6, m=0.34),
+    # one linear spring instead of the cross (a suspension as built), striking the floor
+    "linear-spring": _BASE.replace(suspension="linear", k=1700.0, m=0.52),
+    # the book's earlier wall law (Hunt-Crossley, constant damping) and a lossy restitution
+    "hunt-crossley-wall": _BASE.replace(wall_law="hunt-crossley"),
+    "restitution-0.2": _BASE.replace(wall_restitution=0.2),
 }
 CASES = [(name, variant) for name in [*decel.presets, *EXTRA] for variant in VARIANTS]
 

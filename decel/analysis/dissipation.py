@@ -11,9 +11,9 @@ import numpy as np
 from decel.contact.wall import damping_factor
 from decel.model.energy import DISSIPATION_KEYS
 from decel.model.equations import contact_elastic
+from decel.model.laws import suspension_force
 from decel.model.params import DropParams
 from decel.solvers.drop import DropResult
-from decel.springs import force
 
 __all__ = ["dissipation_rates"]
 
@@ -104,7 +104,7 @@ def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
             out["release"][i] = contact_elastic(e_i, p, 1 if e_i <= p.e_c else 2) * r.Zdot[i]
     out["dissipated"] = np.sum([out[k] for k in DISSIPATION_KEYS], axis=0)
     if r.variant == "paper" and p.payload:
-        out["coupling"] = -force(r.z, k=p.k, l0=p.l0, l1=p.l1) * r.Zdot
+        out["coupling"] = -suspension_force(p, r.z) * r.Zdot
     else:
         out["coupling"] = np.zeros_like(r.t)
     return out

@@ -16,7 +16,9 @@ Uncertain inputs (a subset, with ranges):
   (``Ground.damping``): a soft ground's damping is as uncertain as its stiffness, and a
   ground made softer without it is a different, livelier ground;
 - any numeric :class:`~decel.model.params.DropParams` field: ``"M"``, ``"m"`` [kg],
-  ``"Delta"``, ``"delta"`` [N] (friction), ``"A"``, ``"alpha"`` [N s/m], ...
+  ``"Delta"``, ``"delta"`` [N] (friction), ``"A"``, ``"alpha"`` [N s/m], and the wall law's
+  uncertain parameters ``"wall_restitution"`` [-] and ``"k_wall"`` [N/m] (a strike's peak
+  is set by them, :mod:`decel.analysis.strikes`), ...
 """
 
 from __future__ import annotations

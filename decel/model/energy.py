@@ -25,13 +25,11 @@ the array functions below (:func:`budget`, :func:`shell_energy`, :func:`wall_ene
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from decel._jit import jit
 from decel.model.equations import _variant
-from decel.model.laws import ground_energy, wall_stored
+from decel.model.laws import ground_energy, spring_energy, wall_stored
 from decel.model.layout import (
     N_STATE,
     PARAM_DTYPES,
@@ -116,8 +114,7 @@ def energy_parts(y, par, paper):
         grav = M * g * Z + m * g * z
     springs = 0.0
     if par.payload:
-        s = math.sqrt(z * z + par.l1 * par.l1)
-        springs = 2.0 * par.k * ((s - par.l0) ** 2 - (par.l1 - par.l0) ** 2)
+        springs = spring_energy(par, z)
     e = max(par.L0 - Z, 0.0)
     shell = shell_energy_at(par, e)
     wall = 0.0

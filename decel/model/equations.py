@@ -68,7 +68,6 @@ and call the same compiled functions.
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
@@ -79,6 +78,7 @@ from decel.constants import VARIANTS
 from decel.model.laws import (
     GROUND_TABLE,
     ground_force,
+    spring_force,
     table_force,
     table_interval,
     wall_damping,
@@ -266,8 +266,7 @@ def forces_at(y, par, mode, paper):
         N = elastic - par.A * Zd - par.B * sZ * Zd * Zd + phi_Z if grips else 0.0
         return Forces((F_Z + phi_Z) / M, 0.0, phi_Z, 0.0, elastic, 0.0, N, 0.0, 0.0)
     m = par.m
-    s = math.sqrt(z * z + par.l1 * par.l1)
-    f = -4.0 * par.k * z * (s - par.l0) / s  # the four springs' force on the payload
+    f = spring_force(par, z)  # the suspension's force on the payload
     P0 = f - par.alpha * zd  # internal force on the payload except its Coulomb friction
     if not paper:
         w, w_damp, w_gnd = wall_at(y, par, mode)

@@ -15,7 +15,15 @@ below, the only code that knows the laws apart:
   the strike's impact speed, :mod:`decel.contact.wall`), and the stored energy
   ``k_wall d^2 / 2`` [J].
 
-Adding a law is one entry of :data:`CONTACT_LAWS` and its branch in these kernels (it must
+The payload's suspension is chosen the same way (:data:`SUSPENSIONS`): the paper's cross of
+four springs (``"cross"``: ``f(z) = -4 k z (1 - l0 / s)``, ``s = sqrt(z^2 + l1^2)``) or one
+linear spring (``"linear"``: ``f(z) = -k z``, ``l0`` and ``l1`` unread), with
+:func:`spring_force` and :func:`spring_energy` compiled and :func:`suspension_force`,
+:func:`suspension_slope` and :func:`suspension_equilibrium` over arrays; a linear spring's
+travel stop is the container's wall (the rattle space).
+
+Adding a law is one entry of :data:`CONTACT_LAWS` (or :data:`SUSPENSIONS`) and its branch in
+these kernels (it must
 compile under numba); the model (:mod:`decel.model.equations`, :mod:`decel.model.energy`),
 the parameter layout and the engine read the laws only through them. A user's own ground
 force curve needs no new law: it goes in as a ``"table"``.
@@ -31,11 +39,16 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from decel._jit import jit
+from decel.springs import equilibrium, force, force_derivative
 
 __all__ = ["ContactLaw", "CONTACT_LAWS", "GROUND_LAWS", "WALL_LAWS", "law", "GROUND_SHELL",
            "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "WALL_RESTITUTION", "table_interval",
-           "table_force", "ground_force", "ground_energy", "wall_damping", "wall_stored"]
+           "table_force", "ground_force", "ground_energy", "wall_damping", "wall_stored",
+           "SUSPENSIONS", "SUSPENSION_CROSS", "SUSPENSION_LINEAR", "spring_force",
+           "spring_energy", "suspension_force", "suspension_slope", "suspension_equilibrium"]
 
 
 @dataclass(frozen=True)
@@ -92,6 +105,15 @@ CONTACT_LAWS: tuple[ContactLaw, ...] = (
 GROUND_LAWS = tuple(x.name for x in CONTACT_LAWS if x.role == "ground")
 #: the wall laws' names, in id order
 WALL_LAWS = tuple(x.name for x in CONTACT_LAWS if x.role == "wall")
+
+#: the payload's suspensions: name -> (fields read, the force in words)
+SUSPENSIONS = {
+    "cross": (("k", "l0", "l1"), "the paper's four springs: f = -4 k z (1 - l0 / s), "
+              "s = sqrt(z^2 + l1^2)"),
+    "linear": (("k",), "one linear spring: f = -k z (k its stiffness)"),
+}
+SUSPENSION_CROSS = tuple(SUSPENSIONS).index("cross")  # [-]
+SUSPENSION_LINEAR = tuple(SUSPENSIONS).index("linear")  # [-]
 
 GROUND_SHELL = GROUND_LAWS.index("shell")  # the paper's shell energies [-]
 GROUND_TABLE = GROUND_LAWS.index("table")  # a tabulated force curve [-]
@@ -283,3 +305,114 @@ def wall_stored(par, d):
         The stored energy [J].
     """
     return 0.5 * par.k_wall * d * d
+
+
+@jit()
+def spring_force(par, z):
+    """The suspension's force on the payload [N] at relative position ``z`` [m]
+    (``par.suspension``: the cross of four springs or one linear spring).
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    z : float
+        Payload position relative to the container's centre [m].
+
+    Returns
+    -------
+    float
+        ``f(z)`` [N], upward positive.
+    """
+    if par.suspension == SUSPENSION_LINEAR:
+        return -par.k * z
+    s = math.sqrt(z * z + par.l1 * par.l1)
+    return -4.0 * par.k * z * (s - par.l0) / s
+
+
+@jit()
+def spring_energy(par, z):
+    """The suspension's potential [J] at ``z`` [m], zero at ``z = 0``.
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    z : float
+        Payload position relative to the container's centre [m].
+
+    Returns
+    -------
+    float
+        ``V(z)`` with ``-dV/dz = f(z)`` [J].
+    """
+    if par.suspension == SUSPENSION_LINEAR:
+        return 0.5 * par.k * z * z
+    s = math.sqrt(z * z + par.l1 * par.l1)
+    return 2.0 * par.k * ((s - par.l0) ** 2 - (par.l1 - par.l0) ** 2)
+
+
+# ----------------------------------------------------------------------------- Python face
+def suspension_force(p, z):
+    """The suspension's force [N] of the drop ``p`` at ``z`` [m] (arrays welcome).
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop (its ``suspension``, ``k`` and, for the cross, ``l0``, ``l1``).
+    z : float or array_like
+        Payload position relative to the container's centre [m].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        ``f(z)`` [N].
+
+    Examples
+    --------
+    >>> from decel.model.params import DropParams
+    >>> float(suspension_force(DropParams(suspension="linear", k=7800.0), -0.01))
+    78.0
+    """
+    if p.suspension == "linear":
+        return -p.k * np.asarray(z, dtype=float)
+    return force(z, k=p.k, l0=p.l0, l1=p.l1)
+
+
+def suspension_slope(p, z):
+    """``df/dz`` [N/m] of the drop's suspension at ``z`` [m].
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+    z : float or array_like
+        Payload position relative to the container's centre [m].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        The force's derivative [N/m] (``-k`` for the linear spring).
+    """
+    if p.suspension == "linear":
+        return np.full_like(np.asarray(z, dtype=float), -p.k)
+    return force_derivative(z, k=p.k, l0=p.l0, l1=p.l1)
+
+
+def suspension_equilibrium(p) -> float:
+    """The payload's static equilibrium ``z_eq`` [m] on the drop's suspension:
+    ``f(z_eq) = m g``, ``-m g / k`` for the linear spring.
+
+    Parameters
+    ----------
+    p : DropParams
+        The drop.
+
+    Returns
+    -------
+    float
+        ``z_eq`` [m], below the centre (negative).
+    """
+    if p.suspension == "linear":
+        return -p.m * p.g / p.k
+    return equilibrium(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)

@@ -28,6 +28,7 @@ from decel.model.laws import (
     GROUND_LAWS,
     GROUND_SHELL,
     GROUND_TABLE,
+    SUSPENSIONS,
     WALL_HUNT_CROSSLEY,
     WALL_LAWS,
     WALL_RESTITUTION,
@@ -150,6 +151,7 @@ def param_dtype(points: int) -> np.dtype:
            ("ground_law", "i8"),  # index in GROUND_LAWS [-]
            ("wall_law", "i8"),  # index in WALL_LAWS [-]
            ("wall_chi", "f8"),  # damping factor of the "restitution" wall law [-]
+           ("suspension", "i8"),  # index in SUSPENSIONS [-]
            ("table_n", "i8"),  # points of the ground's table [-]
            ("table_e", "f8", (points,)),  # deflections of the table [m]
            ("table_F", "f8", (points,)),  # elastic force at them [N]
@@ -188,6 +190,7 @@ def _fill(rec, p: DropParams) -> None:
     rec["payload"] = bool(p.payload)
     rec["ground_law"] = GROUND_LAWS.index(p.ground_law)
     rec["wall_law"] = WALL_LAWS.index(p.wall_law)
+    rec["suspension"] = tuple(SUSPENSIONS).index(p.suspension)
     n = len(p.ground_table)
     rec["table_n"] = n
     if n:

@@ -33,8 +33,8 @@ import numpy as np
 from scipy.optimize import brentq
 
 from decel import _validate as v
-from decel import springs
 from decel.model.equations import VARIANTS, Mode, contact_elastic
+from decel.model.laws import suspension_equilibrium, suspension_slope
 from decel.model.params import DropParams
 
 __all__ = [
@@ -99,7 +99,7 @@ def equilibrium_state(params: DropParams, *, variant: str) -> tuple[float, float
     """Rest state ``(Z_eq, z_eq)`` [m] in contact phase I (the same for both variants).
 
     ``C(L0 - Z_eq) = (M + m) g`` by :func:`scipy.optimize.brentq`; ``f(z_eq) = m g`` by
-    :func:`decel.springs.equilibrium`. ValueError if the load needs ``e >= L0`` or
+    :func:`decel.model.laws.suspension_equilibrium`. ValueError if the load needs ``e >= L0`` or
     ``e >= e_c`` (no phase-I rest state).
 
     Parameters
@@ -130,7 +130,7 @@ def equilibrium_state(params: DropParams, *, variant: str) -> tuple[float, float
         raise ValueError(f"(M + m) g [N] = {W!r}: the phase-I contact force stays below it up "
                          f"to e = min(L0, e_c) = {e_hi!r} m; no phase-I rest state")
     e_eq = brentq(lambda e: contact_elastic(e, p, 1) - W, 0.0, e_hi, xtol=_E_XTOL)
-    z_eq = springs.equilibrium(k=p.k, m=p.m, l0=p.l0, l1=p.l1, g=p.g)
+    z_eq = suspension_equilibrium(p)
     return p.L0 - e_eq, z_eq
 
 
@@ -163,7 +163,7 @@ def linear_stiffnesses(params: DropParams) -> tuple[float, float]:
     """
     p = _loaded(params)
     Z, z = equilibrium_state(p, variant=VARIANTS[0])
-    ks = -float(springs.force_derivative(z, k=p.k, l0=p.l0, l1=p.l1))
+    ks = -float(suspension_slope(p, z))
     return _contact_slope(p.L0 - Z, p, 1), ks
 
 
@@ -268,7 +268,7 @@ def jacobian(params: DropParams, state, *, variant: str, mode: Mode) -> np.ndarr
     if not p.payload:
         J[1] = dF / p.M if sZ else 0.0
         return J
-    df = float(springs.force_derivative(z, k=p.k, l0=p.l0, l1=p.l1))
+    df = float(suspension_slope(p, z))
     dP = np.array([0.0, 0.0, df, -p.alpha])  # gradient of P = f(z) - alpha zd
     M, m = p.M, p.m
     if variant == "consistent":

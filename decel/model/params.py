@@ -16,7 +16,7 @@ from dataclasses import dataclass, fields, replace
 
 from decel import _validate as v
 from decel.constants import G
-from decel.model.laws import GROUND_LAWS, WALL_LAWS
+from decel.model.laws import GROUND_LAWS, SUSPENSIONS, WALL_LAWS
 
 __all__ = ["DropParams", "impact_speed", "UNITS", "GROUND_LAWS", "WALL_LAWS", "TABLE_POINTS"]
 
@@ -195,6 +195,12 @@ class DropParams:
         [-], in [0.05, 1]; default 0.5, the middle of 0.2-0.6 for a rigid box striking a
         polymer wall (Goldsmith 1960, *Impact*, tabulates measured restitutions of
         material pairs); foam liners rebound about 0.45-0.77.
+    suspension : str
+        The payload's suspension [-] (:data:`decel.model.laws.SUSPENSIONS`): ``"cross"``
+        (default, the paper's four springs of stiffness ``k`` each, rest length ``l0``,
+        mounted length ``l1``) or ``"linear"`` (one linear spring of stiffness ``k`` [N/m],
+        ``f = -k z``; ``l0`` and ``l1`` unread). A linear spring's travel stop is the
+        container's wall: the rattle space ``clearance``.
 
     Examples
     --------
@@ -238,6 +244,7 @@ class DropParams:
     ground_table: tuple = ()
     wall_law: str = "restitution"
     wall_restitution: float = 0.5
+    suspension: str = "cross"
 
     @property
     def clearance(self) -> float:
@@ -261,6 +268,7 @@ class DropParams:
             raise ValueError(f"e_c [m] = {self.e_c!r}: must be > 0 (or inf for no phase II)")
         v.choice("ground_law", self.ground_law, GROUND_LAWS)
         v.choice("wall_law", self.wall_law, WALL_LAWS)
+        v.choice("suspension", self.suspension, tuple(SUSPENSIONS))
         v.in_range("wall_restitution", self.wall_restitution, 0.05 - 1e-12, 1.0 + 1e-12, "-")
         self._check_table()
         if self.ground_law == "shell" and self.a == 0.0 and self.b == 0.0 and self.K == 0.0:

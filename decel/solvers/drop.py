@@ -184,7 +184,8 @@ def initial_state(p: DropParams) -> list[float]:
     """
     z0 = 0.0
     if p.payload and p.payload_start == "equilibrium":
-        z0 = _equilibrium(p.k, p.m, p.l0, p.l1, p.g)
+        z0 = (-p.m * p.g / p.k if p.suspension == "linear"
+              else _equilibrium(p.k, p.m, p.l0, p.l1, p.g))
     return [p.L0 + p.gap, -p.V0, z0, 0.0] + [0.0] * (N_STATE - 4)
 
 
@@ -211,8 +212,11 @@ def check_start(p: DropParams, variant: str, z0: float) -> None:
         Naming the suspension's inputs, ``z0`` and the clearance.
     """
     if variant == "consistent" and p.payload and abs(z0) >= p.clearance:
+        springs = (f"k [N/m] = {p.k:g} (one linear spring), m [kg] = {p.m:g}"
+                   if p.suspension == "linear" else
+                   f"k [N/m] = {p.k:g}, m [kg] = {p.m:g}, l0 [m] = {p.l0:g}, l1 [m] = {p.l1:g}")
         raise ValueError(
-            f"k [N/m] = {p.k:g}, m [kg] = {p.m:g}, l0 [m] = {p.l0:g}, l1 [m] = {p.l1:g}: the "
+            f"{springs}: the "
             f"payload's static equilibrium z = {z0:.6g} m lies outside the rattle space "
             f"(|z| < clearance = {p.clearance:.6g} m, L0 - h_wall - payload_height / 2): the "
             "drop would start with the payload inside the container's wall; stiffen the "
