@@ -8,6 +8,7 @@ told apart from a trace)."""
 from __future__ import annotations
 
 import hashlib
+import math
 
 import numpy as np
 import pytest
@@ -15,6 +16,7 @@ import pytest
 import decel
 from decel.constants import G
 from decel.fit import Trace, calibrate, model_channels, posterior, read_trace, synthetic_trace
+from decel.model.params import DropParams
 
 CONCRETE = decel.presets["concrete-2m"].replace(payload_height=0.05)
 SMOOTH = CONCRETE.replace(Delta=0.0, delta=0.0)  # viscous damping only
@@ -180,7 +182,7 @@ def test_calibrate_rejects_bad_problems():
         calibrate(tr, CONCRETE, fit=["A"], bounds={"A": (5.0, 1.0)})
     with pytest.raises(ValueError, match="not among the fitted fields"):
         calibrate(tr, CONCRETE, fit=["A"], bounds={"K": (1.0, 2.0)})
-    with pytest.raises(ValueError, match="must be a decel.fit.Trace"):
+    with pytest.raises(ValueError, match="traces: must be a Trace or a non-empty sequence"):
         calibrate({}, CONCRETE, fit=["A"])
     with pytest.raises(ValueError, match="fit = 'A'"):
         calibrate(tr, CONCRETE, fit="A")
@@ -339,3 +341,82 @@ def test_the_posterior_fits_the_noise_scale(smooth_fit):
     wa = np.subtract(*a.interval("K", 0.9)[::-1])
     wb = np.subtract(*b.interval("K", 0.9)[::-1])
     assert wb == pytest.approx(wa, rel=0.5)
+
+
+# --- several traces, and prediction (issue 21, items 5 and 6) ----------------------------
+def _two_body_trace(*, H, M, m, k, K, A, alpha, L0, seed, rate=10_000.0, t_end=0.06,
+                    t_before=0.005, noise=0.5 * G):
+    """A drop written apart from decel: container on a linear, damped ground that only
+    pushes (max(K e + A e', 0)), payload on one linear spring and damper, integrated by
+    scipy; white noise on both accelerometers (kinematic), impact at t = 0."""
+    from scipy.integrate import solve_ivp
+
+    V0 = math.sqrt(2.0 * G * H)
+
+    def accel(y):
+        X, Xd, x, xd = y  # container height, its speed; payload height, its speed
+        e, ed = L0 - X, -Xd
+        ground = max(K * e + A * ed, 0.0) if e > 0.0 else 0.0
+        spring = -k * (x - X) - alpha * (xd - Xd)  # on the payload
+        return (ground - spring) / M - G, spring / m - G
+
+    def rhs(t, y):
+        a, b = accel(y)
+        return [y[1], a, y[3], b]
+
+    y0 = [L0, -V0, L0 - m * G / k, -V0]
+    t = np.arange(int(round(t_end * rate)) + 1) / rate
+    sol = solve_ivp(rhs, (0.0, t_end), y0, t_eval=t, rtol=1e-10, atol=1e-12, max_step=1e-5)
+    acc = np.array([accel(y) for y in sol.y.T])
+    rng = np.random.default_rng(seed)
+    tb = -np.arange(int(round(t_before * rate)), 0, -1) / rate
+    full_t = np.concatenate([tb, t])
+    chans = {}
+    for j, name in enumerate(("container", "payload")):
+        a = np.concatenate([np.full(tb.size, -G), acc[:, j]])
+        chans[name] = a + noise * rng.standard_normal(a.size)
+    return Trace(full_t, **chans)
+
+
+def test_joint_fit_of_two_trials_shares_the_fields_and_fits_each_impact():
+    true = dict(M=2.0, m=0.52, k=7800.0, K=60_000.0, A=40.0, alpha=3.0, L0=0.12)
+    base = DropParams(M=true["M"], m=true["m"], k=7800.0, suspension="linear", L0=0.12, a=0.0,
+                      K=45_000.0, A=30.0, Delta=0.0, delta=0.0, alpha=3.0,
+                      payload_height=0.02, h_wall=1e-3)
+    traces = [_two_body_trace(H=1.0, seed=s, **true) for s in (1, 2)]
+    drops = [base.replace(V0=math.sqrt(2.0 * G * 1.0))] * 2
+    j = calibrate(traces, drops, fit=["K", "A"], starts=8)
+    assert j.success and len(j.t0) == 2 and j.names == ("K", "A")
+    for name in ("K", "A"):
+        assert abs(j.estimates[name] - true[name]) < 4.0 * j.stderr[name], name
+    # per-trace fields: each trial's own impact speed, shared contact
+    jp = calibrate(traces, drops, fit=["K"], per_trace=["V0"], starts=8)
+    assert jp.names == ("K", "V0[0]", "V0[1]")
+    for est in jp.per_trace_estimates:
+        assert est["V0"] == pytest.approx(math.sqrt(2.0 * G), rel=0.02)
+    # a tie: the damping follows the stiffness
+    jt = calibrate(traces, drops, fit=["K"], tied={"A": ("K", 40.0 / 60_000.0)}, starts=4)
+    assert jt.params[0].A == pytest.approx(jt.estimates["K"] * 40.0 / 60_000.0)
+    with pytest.raises(ValueError, match="is not a fitted field"):
+        calibrate(traces, drops, fit=["K"], tied={"A": ("alpha", 2.0)})
+    with pytest.raises(ValueError, match="one per trace"):
+        calibrate(traces, drops[:1] * 3, fit=["K"], per_trace=["V0"])
+
+
+def test_calibrated_at_one_height_the_other_heights_are_predicted():
+    """Done when of issue 21: calibrated on traces of one height made by a model written
+    apart from decel (fixed seeds), the peaks at other heights fall within their intervals."""
+    from decel.fit import holdout
+
+    true = dict(M=2.0, m=0.52, k=7800.0, K=60_000.0, A=40.0, alpha=3.0, L0=0.12)
+    base = DropParams(M=true["M"], m=true["m"], k=7800.0, suspension="linear", L0=0.12, a=0.0,
+                      K=45_000.0, A=30.0, Delta=0.0, delta=0.0, alpha=2.0,
+                      payload_height=0.02, h_wall=1e-3)
+    heights = (1.0, 1.0, 0.5, 2.0)
+    traces = [_two_body_trace(H=H, seed=10 + i, **true) for i, H in enumerate(heights)]
+    drops = [base.replace(V0=math.sqrt(2.0 * G * H)) for H in heights]
+    h = holdout(traces, drops, train=[0, 1], fit=["K", "A", "alpha"], level=0.95, starts=8)
+    assert h.calibration.success
+    assert h.inside.all(), (h.measured_g, h.recorded_interval)
+    # and the model's own peaks of those drops are close to what was measured
+    np.testing.assert_allclose(h.prediction.peak_g, h.measured_g, rtol=0.05)

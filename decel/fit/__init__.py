@@ -5,7 +5,10 @@
   sampling and low-pass, to test a calibration on;
 - :func:`calibrate`: named fields of a :class:`~decel.model.params.DropParams` fitted to a
   trace by least squares, with standard errors and correlations (identifiability);
-- :func:`posterior`: the same problem sampled by MCMC (``emcee``).
+- :func:`posterior`: the same problem sampled by MCMC (``emcee``);
+- :func:`calibrate` on several traces at once (shared, per-trace and tied fields),
+  :func:`predict` for drops not fitted and :func:`holdout` (fit some traces, predict the
+  others) in :mod:`decel.fit.joint`.
 
 Examples
 --------
@@ -19,12 +22,13 @@ Examples
 from decel.fit.calibrate import (
     Calibration,
     Posterior,
-    calibrate,
     model_channels,
     posterior,
     synthetic_trace,
 )
+from decel.fit.joint import Holdout, JointCalibration, Prediction, calibrate, holdout, predict
 from decel.fit.trace import Trace, read_trace
 
 __all__ = ["Trace", "read_trace", "synthetic_trace", "model_channels", "calibrate",
-           "Calibration", "posterior", "Posterior"]
+           "Calibration", "posterior", "Posterior", "JointCalibration", "predict",
+           "Prediction", "holdout", "Holdout"]
