@@ -256,3 +256,71 @@ def test_every_registered_law_runs_a_drop_and_closes_its_budget(entry):
         assert r.energy[entry.dissipated][-1] > 0.0  # the strike lost energy there
     with pytest.raises(ValueError, match=f"{entry.role}_law"):
         p.replace(**{f"{entry.role}_law": entry.name + "-typo"})
+
+
+# -- the crushable liner (issue 20, items 1 and 3) -----------------------------------------
+def _liner_drop(**kw):
+    """A heavy container stopped dead by a stiff, critically damped ground, its payload on
+    almost no springs: the payload strikes the floor's liner as a free mass would (the
+    container, 2000 times heavier, takes no part)."""
+    M, m = 1000.0, 0.5
+    K = 1e10
+    base = dict(M=M, m=m, k=1.0, a=0.0, b=0.0, c=0.0, K=K, A=2.0 * math.sqrt(K * (M + m)),
+                Delta=0.0, delta=0.0, alpha=0.0, payload_start="unloaded",
+                wall_law="liner", k_wall=1e7, liner_thickness=0.02, liner_stress=2e5,
+                liner_area=0.0169, liner_densification=0.8)
+    base.update(kw)
+    return decel.presets["energy-balance"].replace(**base)
+
+
+def test_a_strike_on_the_liner_crushes_it_as_the_closed_form_says():
+    from decel.constants import G
+    from decel.contact.liner import strike
+
+    p = _liner_drop()
+    r = decel.simulate(p, t_end=0.03, rtol=1e-10)
+    kinds = [e.kind for e in r.events]
+    assert kinds.count("liner-yield") == 1 and "liner-stop" in kinds
+    hit = next(e for e in r.events if e.kind == "wall")
+    F = p.liner_stress * p.liner_area
+    s = strike(p.m, hit.speed, stress=p.liner_stress, area=p.liner_area,
+               thickness=p.liner_thickness, densification=p.liner_densification,
+               stiffness=p.k_wall, g=p.g)
+    E = r.energy
+    crush = E["wall_damping"][-1] / F  # all of the crush work is lost at the plateau
+    assert crush == pytest.approx(s.crush, rel=0.01)
+    assert r.peak_payload_acceleration == pytest.approx(F / p.m - G, rel=0.01)
+    residual = E["total"] + E["dissipated"] - E["total"][0]
+    assert np.max(np.abs(residual)) < 1e-7 * E["total"][0]
+    # single use: a second drop on the same liner would meet it crushed (the state keeps it)
+    assert crush > 0.0 and not s.densified
+
+
+def test_a_thin_liner_densifies_and_then_acts_as_the_wall():
+    from decel.contact.liner import strike
+
+    p = _liner_drop(liner_thickness=0.004)
+    r = decel.simulate(p, t_end=0.03, rtol=1e-10)
+    kinds = [e.kind for e in r.events]
+    assert "liner-full" in kinds and kinds.count("liner-yield") == 1
+    F = p.liner_stress * p.liner_area
+    E = r.energy
+    dense = p.liner_densification * p.liner_thickness
+    assert E["wall_damping"][-1] / F == pytest.approx(dense, rel=1e-6)
+    hit = next(e for e in r.events if e.kind == "wall")
+    s = strike(p.m, hit.speed, stress=p.liner_stress, area=p.liner_area,
+               thickness=p.liner_thickness, densification=p.liner_densification,
+               stiffness=p.k_wall, g=0.0)
+    assert s.densified
+    assert np.max(r.wall_force) == pytest.approx(s.peak_force, rel=0.02)
+    residual = E["total"] + E["dissipated"] - E["total"][0]
+    assert np.max(np.abs(residual)) < 1e-7 * E["total"][0]
+
+
+def test_the_liner_is_validated():
+    with pytest.raises(ValueError, match=r"liner_thickness \[m\] = 0.2: fills the rattle"):
+        decel.presets["energy-balance"].replace(wall_law="liner", liner_thickness=0.2)
+    with pytest.raises(ValueError, match=r"liner_stress \[Pa\]"):
+        decel.presets["energy-balance"].replace(liner_stress=0.0)
+    with pytest.raises(ValueError, match="liner_densification"):
+        decel.presets["energy-balance"].replace(liner_densification=1.0)

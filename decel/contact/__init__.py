@@ -21,6 +21,7 @@ from decel.contact.elastic import (
     shell_curve,
     universal_curve,
 )
+from decel.contact.liner import LinerStrike, strike
 from decel.contact.printed import (
     critical_deflection,
     critical_ratio,
@@ -51,4 +52,6 @@ __all__ = [
     "damping_factor",
     "BOOK_WALL",
     "book_wall",
+    "strike",
+    "LinerStrike",
 ]

@@ -29,7 +29,7 @@ import numpy as np
 
 from decel._jit import jit
 from decel.model.equations import _variant
-from decel.model.laws import ground_energy, spring_energy, wall_stored
+from decel.model.laws import ground_energy, liner_reach, spring_energy, wall_stored
 from decel.model.layout import (
     N_STATE,
     PARAM_DTYPES,
@@ -60,6 +60,7 @@ ENERGY_PARTS = ("kinetic", "gravity", "springs", "shell", "wall")
 _DISSIPATED = np.array(list(DISSIPATION_INDEX.values()), dtype=np.int64)
 _Z, _ZD, _z, _zD = int(State.Z), int(State.Zd), int(State.z), int(State.zd)
 _W, _REL = int(State.W_coupling), int(State.D_release)
+_PB, _PT = int(State.P_bottom), int(State.P_top)
 
 
 # ----------------------------------------------------------------------------- compiled
@@ -120,7 +121,7 @@ def energy_parts(y, par, paper):
     wall = 0.0
     if not paper and par.payload:
         c = par.clearance
-        d = max(e - c - z, z - c, 0.0)
+        d = max(liner_reach(par, e - c - z, y[_PB]), liner_reach(par, z - c, y[_PT]), 0.0)
         wall = wall_stored(par, d)
     return kin, grav, springs, shell, wall
 

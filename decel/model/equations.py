@@ -77,7 +77,9 @@ from decel._jit import jit
 from decel.constants import VARIANTS
 from decel.model.laws import (
     GROUND_TABLE,
+    WALL_LINER,
     ground_force,
+    liner_reach,
     spring_force,
     table_force,
     table_interval,
@@ -95,6 +97,7 @@ __all__ = ["Mode", "Forces", "VARIANTS", "N_STATE", "forces", "rhs", "contact_el
            "wall_penetration", "wall_force", "forces_at", "rhs_into", "elastic_at",
            "penetration_at", "wall_at", "table_force", "table_interval", "as_mode"]
 
+_PB, _PT = int(State.P_bottom), int(State.P_top)
 _Z, _ZD, _z, _zD = int(State.Z), int(State.Zd), int(State.z), int(State.zd)
 
 
@@ -214,6 +217,15 @@ def wall_at(y, par, mode):
     if mode.wall == 0 or not par.payload:
         return 0.0, 0.0, False
     db, db_dot, dt, dt_dot = penetration_at(y, par, mode.contact)
+    if par.wall_law == WALL_LINER:  # elastic, or crushing at the plateau (all of it lost)
+        x = liner_reach(par, db if mode.wall < 0 else dt,
+                        y[_PB] if mode.wall < 0 else y[_PT])
+        plateau = par.liner_stress * par.liner_area
+        f = plateau if mode.crushing else par.k_wall * x
+        damp = f if mode.crushing else 0.0
+        if mode.wall < 0:
+            return f, damp, mode.contact
+        return -f, damp, False
     c = wall_damping(par, mode.strike)  # the law's damping coefficient [N s/m^2]
     if mode.wall < 0:
         damp = c * db * db_dot
@@ -345,9 +357,14 @@ def rhs_into(y, par, mode, paper, out):
     out[State.S] = Zd * zd
     out[State.D_wall] = 0.0
     out[State.D_release] = 0.0  # filled exactly after the run (decel.model.energy)
+    out[State.P_bottom] = 0.0
+    out[State.P_top] = 0.0
     if not paper and mode.wall != 0 and par.payload:
         pen = penetration_at(y, par, mode.contact)
-        out[State.D_wall] = fr.wall_damping * (pen[1] if mode.wall < 0 else pen[3])
+        rate = pen[1] if mode.wall < 0 else pen[3]
+        out[State.D_wall] = fr.wall_damping * rate
+        if mode.crushing:  # the liner's permanent crush follows the payload
+            out[State.P_bottom if mode.wall < 0 else State.P_top] = rate
 
 
 # ----------------------------------------------------------------------------- Python face
@@ -358,11 +375,14 @@ def _variant(variant: str) -> bool:
 
 
 def _state(y) -> np.ndarray:
-    """``y`` as a float array of at least the four motion entries."""
+    """``y`` as a float array of at least the four motion entries, padded with zeros to
+    :data:`N_STATE` (the losses, and a liner's crush, start at 0)."""
     arr = np.asarray(y, dtype=float).ravel()
     if arr.size < 4:
         raise ValueError(f"y: {arr.size} entries; need at least Z [m], Zd [m/s], z [m], "
                          "zd [m/s]")
+    if arr.size < N_STATE:
+        arr = np.concatenate([arr, np.zeros(N_STATE - arr.size)])
     return arr
 
 
@@ -382,7 +402,7 @@ def as_mode(mode) -> Mode:
     if not isinstance(mode, Mode):
         raise ValueError(f"mode = {mode!r}: must be a decel.model.equations.Mode")
     return Mode(bool(mode.contact), int(mode.phase), int(mode.sZ), int(mode.sz),
-                bool(mode.grip), int(mode.wall), float(mode.strike))
+                bool(mode.grip), int(mode.wall), float(mode.strike), bool(mode.crushing))
 
 
 def contact_elastic(e: float, p: DropParams, phase: int) -> float:

@@ -22,6 +22,7 @@ import numpy as np
 
 from decel._jit import jit
 from decel.model.equations import _variant, as_mode, forces_at, penetration_at
+from decel.model.laws import WALL_LINER, liner_reach
 from decel.model.layout import GROUND_TABLE, Mode, State, param_record
 from decel.model.params import DropParams
 
@@ -75,6 +76,12 @@ EVENT_TABLE: tuple[EventRow, ...] = (
     EventRow("crush", "2 clearance - e (contact, with a payload; consistent)",
              "error: the deflection closed the rattle space (the floor reached the payload "
              "held at the top wall)"),
+    EventRow("liner-yield", "sigma A - k_wall x (liner pressed elastically, not yet "
+             "densified; wall law 'liner')", "the liner starts to crush at its plateau"),
+    EventRow("liner-stop", "d' (liner crushing): the payload still presses on",
+             "the liner stops crushing and unloads (or reloads) elastically"),
+    EventRow("liner-full", "densification x thickness - crush (liner crushing)",
+             "the liner is crushed to its densification: elastic from there on"),
 )
 #: a ``release`` found within this fraction of L0 of zero deflection is the plain ``lift`` it
 #: coincides with (both guards vanish at e = 0 when the ground's damping vanishes) [-]
@@ -118,6 +125,9 @@ class EventKind(IntEnum):
     crush : int
         12: the deflection closes the rattle space, ``e = 2 clearance`` (terminal;
         consistent, with a payload) [-].
+    liner_yield, liner_stop, liner_full : int
+        13, 14, 15: the liner in contact starts to crush / stops crushing / is crushed to
+        its densification (wall law ``"liner"``) [-].
     label : str
         The event's name in the table [-].
     """
@@ -135,6 +145,9 @@ class EventKind(IntEnum):
     wall = 10
     wall_off = 11
     crush = 12
+    liner_yield = 13
+    liner_stop = 14
+    liner_full = 15
 
     @property
     def label(self) -> str:
@@ -158,6 +171,9 @@ _ZTURN, _ZREL, _zTURN, _zREL = (int(EventKind.Z_turn), int(EventKind.Z_release),
 _RELEASE, _REGRIP, _WALL, _WALL_OFF = (int(EventKind.release), int(EventKind.regrip),
                                        int(EventKind.wall), int(EventKind.wall_off))
 _CRUSH = int(EventKind.crush)
+_YIELD, _STOP, _FULL = (int(EventKind.liner_yield), int(EventKind.liner_stop),
+                        int(EventKind.liner_full))
+_PB, _PT = int(State.P_bottom), int(State.P_top)
 
 
 @jit()
@@ -225,7 +241,13 @@ def _table_margin(par, e, interval):
 
 @jit()
 def _with(mode, phase, sZ, sz, grip, wall, strike):
-    return Mode(mode.contact, phase, sZ, sz, grip, wall, strike)
+    return Mode(mode.contact, phase, sZ, sz, grip, wall, strike, mode.crushing)
+
+
+@jit()
+def _crushing(mode, crushing):
+    return Mode(mode.contact, mode.phase, mode.sZ, mode.sz, mode.grip, mode.wall, mode.strike,
+                crushing)
 
 
 @jit()
@@ -271,10 +293,25 @@ def guard_at(kind, y, par, mode, paper):
         return mode.sz * y[_zD]
     if kind == _WALL:
         pen = penetration_at(y, par, mode.contact)
-        return -max(pen[0], pen[2])
+        return -max(liner_reach(par, pen[0], y[_PB]), liner_reach(par, pen[2], y[_PT]))
     if kind == _WALL_OFF:
         pen = penetration_at(y, par, mode.contact)
-        return pen[0] if mode.wall < 0 else pen[2]
+        if mode.wall < 0:
+            return liner_reach(par, pen[0], y[_PB])
+        return liner_reach(par, pen[2], y[_PT])
+    if kind == _YIELD or kind == _STOP or kind == _FULL:
+        pen = penetration_at(y, par, mode.contact)
+        bottom = mode.wall < 0
+        if kind == _STOP:
+            return pen[1] if bottom else pen[3]
+        crush = y[_PB] if bottom else y[_PT]
+        dense = par.liner_densification * par.liner_thickness
+        if kind == _FULL:
+            return dense - crush
+        if crush >= dense * (1.0 - 1e-9):  # densified: elastic from here on, never yields
+            return par.liner_stress * par.liner_area
+        x = liner_reach(par, pen[0] if bottom else pen[2], crush)
+        return par.liner_stress * par.liner_area - par.k_wall * x
     if kind == _REGRIP:
         # the normal force the ground would exert if it pushed, with the sign terms of the
         # current velocity (its direction)
@@ -329,9 +366,19 @@ def guard_slope_at(kind, y, f, par, mode):
     if kind == _WALL or kind == _WALL_OFF:
         pen = penetration_at(y, par, mode.contact)
         bottom = -y[_ZD] - y[_zD] if mode.contact else -y[_zD]  # d/dt of e - c - z
+        bottom -= f[_PB]  # a liner crushing under the payload (0 otherwise)
+        top = y[_zD] - f[_PT]
         if kind == _WALL:
-            return -bottom if pen[0] >= pen[2] else -y[_zD]
-        return bottom if mode.wall < 0 else y[_zD]
+            xb = liner_reach(par, pen[0], y[_PB])
+            xt = liner_reach(par, pen[2], y[_PT])
+            return -bottom if xb >= xt else -top
+        return bottom if mode.wall < 0 else top
+    if kind == _STOP:  # d/dt of d'
+        if mode.wall < 0:
+            return -f[_ZD] - f[_zD] if mode.contact else -f[_zD]
+        return f[_zD]
+    if kind == _FULL:
+        return -(f[_PB] if mode.wall < 0 else f[_PT])
     return math.nan
 
 
@@ -386,6 +433,14 @@ def guards_of(par, mode, paper, kinds):
     if not paper and par.payload:
         kinds[n] = _WALL if mode.wall == 0 else _WALL_OFF
         n += 1
+        if mode.wall != 0 and par.wall_law == WALL_LINER:
+            if mode.crushing:
+                kinds[n] = _STOP
+                kinds[n + 1] = _FULL
+                n += 2
+            else:
+                kinds[n] = _YIELD  # a densified liner (a guard <= 0) does not crush again
+                n += 1
     return n
 
 
@@ -487,9 +542,11 @@ def switch_at(kind, y, par, mode, paper):
         True for the ``"paper"`` variant, False for ``"consistent"`` [-].
     """
     if kind == _TOUCH:
-        return Mode(True, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), kind
+        return Mode(True, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike,
+                    mode.crushing), kind
     if kind == _LIFT:
-        return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), kind
+        return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike,
+                    mode.crushing), kind
     if kind == _PHASE:
         if par.ground_law == GROUND_TABLE:  # the next interval of the table
             up = _table_upper(par, par.L0 - y[_Z], mode.phase)
@@ -513,7 +570,8 @@ def switch_at(kind, y, par, mode, paper):
         return _with(mode, mode.phase, mode.sZ, sz, mode.grip, mode.wall, mode.strike), kind
     if kind == _RELEASE:
         if par.L0 - y[_Z] <= LIFT_DEFLECTION * par.L0:  # at e = 0: a plain lift
-            return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike), _LIFT
+            return Mode(False, 1, sign(y[_ZD]), mode.sz, True, mode.wall, mode.strike,
+                        mode.crushing), _LIFT
         if mode.sZ == 0:  # stuck on the ground, released: the ground's force fell
             sZ = 1  # through zero, the rest lift it: upwards
         else:
@@ -529,11 +587,20 @@ def switch_at(kind, y, par, mode, paper):
         return _with(gripping, mode.phase, sZ, mode.sz, True, mode.wall, mode.strike), kind
     if kind == _WALL:
         pen = penetration_at(y, par, mode.contact)
-        if abs(pen[0]) <= abs(pen[2]):
-            return _with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, -1, pen[1]), kind
-        return _with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, 1, pen[3]), kind
+        xb = liner_reach(par, pen[0], y[_PB])
+        xt = liner_reach(par, pen[2], y[_PT])
+        if abs(xb) <= abs(xt):
+            return _crushing(_with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, -1,
+                                   pen[1]), False), kind
+        return _crushing(_with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, 1, pen[3]),
+                         False), kind
     if kind == _WALL_OFF:
-        return _with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, 0, 0.0), kind
+        return _crushing(_with(mode, mode.phase, mode.sZ, mode.sz, mode.grip, 0, 0.0),
+                         False), kind
+    if kind == _YIELD:
+        return _crushing(mode, True), kind
+    if kind == _STOP or kind == _FULL:
+        return _crushing(mode, False), kind
     return mode, kind  # bottom, crush: terminal
 
 

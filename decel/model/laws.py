@@ -31,7 +31,7 @@ force curve needs no new law: it goes in as a ``"table"``.
 Examples
 --------
 >>> [law.name for law in CONTACT_LAWS if law.role == "wall"]
-['hunt-crossley', 'restitution']
+['hunt-crossley', 'restitution', 'liner']
 """
 
 from __future__ import annotations
@@ -45,7 +45,8 @@ from decel._jit import jit
 from decel.springs import equilibrium, force, force_derivative
 
 __all__ = ["ContactLaw", "CONTACT_LAWS", "GROUND_LAWS", "WALL_LAWS", "law", "GROUND_SHELL",
-           "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "WALL_RESTITUTION", "table_interval",
+           "GROUND_TABLE", "WALL_HUNT_CROSSLEY", "WALL_RESTITUTION", "WALL_LINER",
+           "liner_reach", "table_interval",
            "table_force", "ground_force", "ground_energy", "wall_damping", "wall_stored",
            "SUSPENSIONS", "SUSPENSION_CROSS", "SUSPENSION_LINEAR", "spring_force",
            "spring_energy", "suspension_force", "suspension_slope", "suspension_equilibrium"]
@@ -100,6 +101,12 @@ CONTACT_LAWS: tuple[ContactLaw, ...] = (
                "k_wall d (1 + chi d' / v_in), chi from the restitution e at every speed",
                "Hunt and Crossley's form with chi from the strike's first integral "
                "(decel.contact.wall.damping_factor)"),
+    ContactLaw("liner", "wall", ("k_wall", "liner_thickness", "liner_stress", "liner_area",
+                                 "liner_densification"), "wall", "wall_damping",
+               "a crushable liner: elastic (k_wall) up to the plateau sigma A, crushed at it "
+               "(permanently, single use) up to its densification, elastic beyond",
+               "rigid-plateau crush of foams and honeycombs (Gibson and Ashby 1997, "
+               "Cellular Solids, ch. 5) with elastic unloading"),
 )
 #: the ground laws' names, in id order
 GROUND_LAWS = tuple(x.name for x in CONTACT_LAWS if x.role == "ground")
@@ -119,6 +126,7 @@ GROUND_SHELL = GROUND_LAWS.index("shell")  # the paper's shell energies [-]
 GROUND_TABLE = GROUND_LAWS.index("table")  # a tabulated force curve [-]
 WALL_HUNT_CROSSLEY = WALL_LAWS.index("hunt-crossley")  # k_wall d + c_wall d d' [-]
 WALL_RESTITUTION = WALL_LAWS.index("restitution")  # k_wall d (1 + chi d' / v_in) [-]
+WALL_LINER = WALL_LAWS.index("liner")  # a crushable liner with elastic unloading [-]
 
 
 def law(name: str, role: str) -> ContactLaw:
@@ -285,6 +293,31 @@ def wall_damping(par, strike):
     if par.wall_law == WALL_RESTITUTION:  # set by the strike's impact speed
         return par.wall_chi * par.k_wall / strike if strike > 0.0 else 0.0
     return par.c_wall
+
+
+@jit()
+def liner_reach(par, d, crush):
+    """How far the payload presses into the wall's surface [m] (> 0 in contact): ``d`` for
+    the laws without a liner; for ``"liner"``, into the crushed liner's surface,
+    ``d + liner_thickness - crush``.
+
+    Parameters
+    ----------
+    par : numpy.record
+        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
+    d : float
+        Penetration into the container's wall (negative while clear) [m].
+    crush : float
+        The liner's permanent crush on that side (``State.P_bottom`` / ``P_top``) [m].
+
+    Returns
+    -------
+    float
+        The penetration the wall law acts on [m].
+    """
+    if par.wall_law == WALL_LINER:
+        return d + par.liner_thickness - crush
+    return d
 
 
 @jit()

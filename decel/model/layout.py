@@ -63,6 +63,9 @@ class State(IntEnum):
     D_release : int
         Shell energy given up off the ground inside the contact range [J] (filled from the
         samples after the run).
+    P_bottom, P_top : int
+        Permanent crush of the liner at the bottom and the top wall [m] (the ``"liner"``
+        wall law; 0 otherwise): a crushed liner stays crushed.
     """
 
     Z = 0
@@ -79,6 +82,8 @@ class State(IntEnum):
     S = 11
     D_wall = 12
     D_release = 13
+    P_bottom = 14
+    P_top = 15
 
 
 #: length of the state vector [-]
@@ -109,6 +114,10 @@ class Mode(NamedTuple):
     strike : float
         The payload's speed towards the wall at the start of the current strike [m/s]
         (0 out of wall contact): the impact speed a restitution-based wall law reads.
+    crushing : bool
+        The ``"liner"`` wall law: the liner in contact is being crushed (its force at the
+        plateau, its permanent crush growing); False while it is loaded or unloaded
+        elastically, and out of contact [-].
     """
 
     contact: bool
@@ -118,11 +127,12 @@ class Mode(NamedTuple):
     grip: bool = True
     wall: int = 0
     strike: float = 0.0
+    crushing: bool = False
 
 
 #: a segment's :class:`Mode` as a record of the kernel's output
 MODE_DTYPE = np.dtype([("contact", "?"), ("phase", "i8"), ("sZ", "i8"), ("sz", "i8"),
-                       ("grip", "?"), ("wall", "i8"), ("strike", "f8")])
+                       ("grip", "?"), ("wall", "i8"), ("strike", "f8"), ("crushing", "?")])
 
 
 #: the numeric fields of DropParams (in declaration order), each a float64 of the record

@@ -47,6 +47,10 @@ UNITS = {
     "k_wall": "N/m",
     "c_wall": "N s/m^2",
     "wall_restitution": "-",
+    "liner_thickness": "m",
+    "liner_stress": "Pa",
+    "liner_area": "m^2",
+    "liner_densification": "-",
 }
 
 _PAYLOAD_STARTS = ("equilibrium", "unloaded")
@@ -195,6 +199,20 @@ class DropParams:
         [-], in [0.05, 1]; default 0.5, the middle of 0.2-0.6 for a rigid box striking a
         polymer wall (Goldsmith 1960, *Impact*, tabulates measured restitutions of
         material pairs); foam liners rebound about 0.45-0.77.
+    liner_thickness : float
+        For ``wall_law="liner"``: thickness of the crushable liner on the inner wall, top
+        and bottom [m], > 0 and below the rattle space (it lies inside it: the payload
+        meets it ``liner_thickness`` before the wall); default 10 mm.
+    liner_stress : float
+        The liner's plateau crush stress [Pa], > 0; default 0.2 MPa (expanded polystyrene
+        of about 20-30 kg/m^3 crushes at 0.1-0.3 MPa, paper honeycomb at 0.1-0.9 MPa).
+    liner_area : float
+        The payload's face on the liner [m^2], > 0; default 0.0169 (the 13 cm box).
+    liner_densification : float
+        The share of the thickness that crushes at the plateau before the liner densifies
+        [-], in (0, 1); default 0.8. Beyond it the crushed liner is solid: elastic with
+        ``k_wall``. The liner unloads elastically with ``k_wall``, so a strike on its plateau
+        rebounds with restitution ``sigma A / (v sqrt(k_wall m))`` (``v`` the impact speed).
     suspension : str
         The payload's suspension [-] (:data:`decel.model.laws.SUSPENSIONS`): ``"cross"``
         (default, the paper's four springs of stiffness ``k`` each, rest length ``l0``,
@@ -245,6 +263,10 @@ class DropParams:
     wall_law: str = "restitution"
     wall_restitution: float = 0.5
     suspension: str = "cross"
+    liner_thickness: float = 0.01
+    liner_stress: float = 2.0e5
+    liner_area: float = 0.0169
+    liner_densification: float = 0.8
 
     @property
     def clearance(self) -> float:
@@ -269,6 +291,9 @@ class DropParams:
         v.choice("ground_law", self.ground_law, GROUND_LAWS)
         v.choice("wall_law", self.wall_law, WALL_LAWS)
         v.choice("suspension", self.suspension, tuple(SUSPENSIONS))
+        for name in ("liner_thickness", "liner_stress", "liner_area"):
+            v.positive(name, getattr(self, name), UNITS[name])
+        v.in_range("liner_densification", self.liner_densification, 1e-6, 1.0 - 1e-6, "-")
         v.in_range("wall_restitution", self.wall_restitution, 0.05 - 1e-12, 1.0 + 1e-12, "-")
         self._check_table()
         if self.ground_law == "shell" and self.a == 0.0 and self.b == 0.0 and self.K == 0.0:
@@ -284,6 +309,11 @@ class DropParams:
             raise ValueError(
                 f"payload_height [m] = {self.payload_height!r}: leaves no rattle space "
                 f"(clearance L0 - h_wall - payload_height/2 = {self.clearance:.6g} m <= 0)")
+        if self.payload and self.wall_law == "liner" and self.liner_thickness >= self.clearance:
+            raise ValueError(
+                f"liner_thickness [m] = {self.liner_thickness!r}: fills the rattle space "
+                f"(clearance {self.clearance:.6g} m); the liner lies inside it, so the payload "
+                "would start in the liner")
         v.choice("payload_start", self.payload_start, _PAYLOAD_STARTS)
         if not isinstance(self.payload, bool):
             raise ValueError(f"payload = {self.payload!r}: must be True or False")

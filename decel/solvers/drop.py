@@ -351,4 +351,5 @@ def _simulate(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropRe
 def _mode(row) -> Mode:
     """The :class:`Mode` of one record of the kernel's ``seg_mode``."""
     return Mode(bool(row["contact"]), int(row["phase"]), int(row["sZ"]), int(row["sz"]),
-                bool(row["grip"]), int(row["wall"]), float(row["strike"]))
+                bool(row["grip"]), int(row["wall"]), float(row["strike"]),
+                bool(row["crushing"]))

@@ -124,6 +124,7 @@ def _store(row, mode):
     row["contact"], row["phase"], row["sZ"], row["sz"] = (mode.contact, mode.phase, mode.sZ,
                                                           mode.sz)
     row["grip"], row["wall"], row["strike"] = mode.grip, mode.wall, mode.strike
+    row["crushing"] = mode.crushing
 
 
 @jit()
@@ -219,8 +220,8 @@ def run_drop(par, y0, paper, t_end, rtol, atol, max_step, t_eval, ts, ys, seg_of
     g_back = np.zeros(_NG)  # each guard one accepted step before g_prev (same segment)
     h_back = 0.0  # the step between g_back and g_prev [s]; 0 when not at hand
     contact = par.gap == 0.0
-    mode = Mode(contact, 1, -1, 1, True, 0, 0.0)
-    mode = Mode(contact, 1, -1, payload_turn(y, par, mode, paper), True, 0, 0.0)
+    mode = Mode(contact, 1, -1, 1, True, 0, 0.0, False)
+    mode = Mode(contact, 1, -1, payload_turn(y, par, mode, paper), True, 0, 0.0, False)
     h_touch = rtol * _TOUCH_TIME
     t = 0.0
     h = h_touch if contact else -1.0

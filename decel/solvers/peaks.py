@@ -44,7 +44,7 @@ def mode_of(md):
         The segment's mode.
     """
     return Mode(md["contact"], md["phase"], md["sZ"], md["sz"], md["grip"], md["wall"],
-                md["strike"])
+                md["strike"], md["crushing"])
 
 
 @jit()
