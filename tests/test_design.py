@@ -274,3 +274,27 @@ def test_a_box_whose_payload_starts_outside_is_not_a_design():
     msg = str(err.value)
     assert "g_limit" not in msg and "outside its rattle space" in msg
     assert err.value.best_values is None
+
+
+def test_a_liner_thickness_is_a_design_variable():
+    """With a crushable liner the payload may crush it but not through it: the optimum's
+    liner holds the worst drop's crush (the closed form) and is certified."""
+    from decel.contact.liner import strike
+    from decel.exercises import design as ch
+
+    base = ch.base().replace(wall_law="liner", payload_height=0.13, liner_stress=1e5,
+                             k_wall=1e7)
+    prob = Problem(base=base, variables={"liner_thickness": (0.004, 0.04)}, heights=(1.0, 2.0))
+    d = optimize(prob, samples=32)
+    assert d.certificate.certified and d.certificate.strikes == 0
+    t = d.values["liner_thickness"]
+    # the liner is thick enough for the 2 m drop's crush, which a free strike bounds
+    v_max = math.sqrt(2.0 * G * 2.0) + 1.0  # the payload gains on the stopping container
+    s = strike(base.m, v_max, stress=base.liner_stress, area=base.liner_area, thickness=1.0,
+               densification=base.liner_densification, stiffness=base.k_wall)
+    assert 0.0 < s.crush < base.liner_densification * 0.04
+    thin = evaluate(prob, np.array([[0.004]]))
+    assert not thin.feasible[0]  # a 4 mm liner is crushed through at 2 m
+    assert t > 0.004
+    with pytest.raises(ValueError, match="needs wall_law='liner'"):
+        Problem(base=ch.base(), variables={"liner_thickness": (0.004, 0.04)})

@@ -156,7 +156,7 @@ class Certificate:
     failures : int
         Drops that failed (the shell bottoms out or the solver stops) [-].
     strikes : int
-        Wall strikes over the envelope [-].
+        Wall strikes over the envelope [-] (with a liner, its densifications).
     margin_mm : float
         The payload's smallest distance to the wall over the envelope [mm] (negative: it
         passes into the wall by that much).
@@ -263,7 +263,7 @@ def certify(problem: Problem, values: Mapping[str, float], *,
             bad.append((-math.inf, (height, ground)))
             continue
         step_max, graze_min = max(step_max, step), min(graze_min, graze)
-        struck = sum(e.kind == "wall" for e in r.events)
+        struck = sum(e.kind == ("liner-full" if problem.lined else "wall") for e in r.events)
         strikes += struck
         d = -largest_penetration(r) + problem.wall_margin  # to the real wall
         if d < margin:

@@ -34,7 +34,8 @@ class Evaluation:
     rattle : numpy.ndarray
         Rattle space used [m].
     strikes : numpy.ndarray
-        Wall strikes summed over the scenarios [-].
+        Wall strikes summed over the scenarios [-]; with a liner (``problem.lined``), the
+        times it was crushed to its densification.
     ok : numpy.ndarray
         Every scenario's drop succeeded (bool).
     clear : numpy.ndarray
@@ -82,19 +83,22 @@ def evaluate(problem: Problem, values: np.ndarray, *, scenarios=None) -> Evaluat
     # space: simulate refuses such a drop) is not run, and not feasible
     starts = np.array([not d.payload or abs(initial_state(d)[2]) < d.clearance for d in drops])
     status = np.full(len(drops), "inadmissible start", dtype=object)
-    peak, lowest, struck = (np.full(len(drops), np.nan) for _ in range(3))
+    peak, lowest, struck, dense = (np.full(len(drops), np.nan) for _ in range(4))
     if starts.any():
         s = sweep_points([d for d, ok in zip(drops, starts) if ok], t_end=problem.t_end)
         status[starts] = np.asarray(s.status)
         peak[starts] = np.asarray(s.peak_payload_acceleration) / G
         lowest[starts] = np.asarray(s.lowest_z)
         struck[starts] = np.asarray(s.wall_strikes)
+        dense[starts] = np.asarray(s.densified)
     shape = (n, ns)
     status = status.reshape(shape)
     ok = np.all(status == "success", axis=1)
     peak = peak.reshape(shape)
     rattle = (-lowest).reshape(shape)
     strikes = np.where(np.isnan(struck), 0.0, struck).reshape(shape).sum(axis=1)
+    if problem.lined:  # a liner is there to be struck: what fails is crushing it through
+        strikes = np.where(np.isnan(dense), 0.0, dense).reshape(shape).sum(axis=1)
     peak_g = np.where(ok, np.max(np.where(status == "success", peak, np.inf), axis=1), np.inf)
     rattle_max = np.where(ok, np.max(rattle, axis=1), np.inf)
     # no strike, and the payload never below the rattle space (a grazing crossing can fall

@@ -7,6 +7,9 @@ payload and contact the designer starts from):
 - ``"pretension"``: ``l1 / l0`` [-], >= 1 (the springs' rest length ``l0 = l1 / pretension``,
   their mounted length ``l1`` fixed by the container);
 - ``"alpha"``: the payload's viscous damping [N s/m];
+- ``"liner_thickness"``: the thickness of a crushable liner on the inner wall [m] (a base
+  with ``wall_law="liner"``: then touching the liner is its purpose, and a design must not
+  crush it to its densification);
 - ``"h"``: the container's shell thickness [m], through a contact law of the shell
   (``Problem.contact_law``): ``"printed"``, the paper's thin-shell law of
   :mod:`decel.contact.printed` (``a, b, c, e_c`` follow), or ``"elastic"``, the elastic
@@ -39,6 +42,7 @@ VARIABLES = MappingProxyType({
     "pretension": ("-", "l1 / l0, the springs' mounted over rest length"),
     "alpha": ("N s/m", "payload damping"),
     "h": ("m", "shell thickness (thin-shell contact law)"),
+    "liner_thickness": ("m", "thickness of the crushable liner (wall law 'liner')"),
 })
 #: what :func:`decel.design.optimize` minimises
 OBJECTIVES = ("peak", "rattle")
@@ -185,6 +189,10 @@ class Problem:
                 if hi_h >= float(self.shell["R"]):
                     raise ValueError(f"variables['h'] [m] = {bounds['h']!r}: must be thinner "
                                      f"than the shell radius R = {self.shell['R']!r} m")
+        if "liner_thickness" in bounds and self.base.wall_law != "liner":
+            raise ValueError(f"variables['liner_thickness'] [m]: the base's wall law is "
+                             f"{self.base.wall_law!r}; a liner's thickness needs "
+                             "wall_law='liner'")
         # every corner of the box must give a valid drop (a clear message now, not later)
         for corner in (0, 1):
             self.design({n: b[corner] for n, b in bounds.items()})
@@ -226,6 +234,8 @@ class Problem:
                 changes["alpha"] = x
             elif name == "pretension":
                 changes["l0"] = self.base.l1 / x
+            elif name == "liner_thickness":
+                changes["liner_thickness"] = x
             elif name == "h" and self.contact_law == "elastic":
                 changes.update(ground_law="table", h_wall=x, ground_table=elastic_ground_table(
                     E=self.shell["E"], h=x, R=self.shell["R"], nu=self.shell["nu"],
@@ -236,6 +246,13 @@ class Problem:
                 changes.update(a=a, b=b, c=c, e_c=critical_deflection(h=x, nu=self.shell["nu"]),
                                h_wall=x)
         return self.base.replace(**changes)
+
+    @property
+    def lined(self) -> bool:
+        """The wall is a crushable liner (``base.wall_law == "liner"``): the payload may
+        crush it, and what it must not do is crush it to its densification (the
+        ``"liner-full"`` event) or reach the wall behind it."""
+        return self.base.wall_law == "liner"
 
     def guarded(self, params: DropParams) -> DropParams:
         """``params`` with the payload fattened by ``wall_margin`` on each side [m]: the

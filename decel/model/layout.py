@@ -278,6 +278,8 @@ class Out(IntEnum):
         The lowest payload position [m] and the smallest ground force [N].
     wall_strikes, fastest_strike, largest_wall_force : int
         Number of wall strikes [-], the fastest strike [m/s], the largest wall force [N].
+    densified : int
+        Number of times a liner was crushed to its densification (wall law ``"liner"``) [-].
     """
 
     status = 0
@@ -296,6 +298,7 @@ class Out(IntEnum):
     wall_strikes = 13
     fastest_strike = 14
     largest_wall_force = 15
+    densified = 16
 
 
 #: number of scalar outputs per drop [-]

@@ -107,6 +107,7 @@ _NSAMP, _NSEG, _NEV, _NFEV, _NSTEPS = (int(Count.samples), int(Count.segments),
                                        int(Count.events), int(Count.nfev), int(Count.nsteps))
 _TOUCH, _BOTTOM, _WALL, _CRUSH = (int(EventKind.touch), int(EventKind.bottom),
                                   int(EventKind.wall), int(EventKind.crush))
+_LINER_FULL = int(EventKind.liner_full)
 _OK, _BOTTOMED, _ZENO, _SEGMENTS, _STEPS, _UNDERFLOW, _NONFINITE, _FULL, _CRUSHED = (
     int(Status.success), int(Status.bottomed_out), int(Status.zeno),
     int(Status.too_many_segments), int(Status.too_many_steps), int(Status.step_underflow),
@@ -553,12 +554,15 @@ def _one_lane(par, y0, paper, t_end, rtol, atol, max_step, t_eval, cap, series, 
         lo = min(lo, ys[i, _z])
     out[Out.lowest_z] = lo
     out[Out.lowest_ground_force] = gf.min() if n > 0 else 0.0
-    strikes, fastest = 0, 0.0
+    strikes, fastest, dense = 0, 0.0, 0
     for i in range(counts[_NEV]):
         if ev_kind[i] == _WALL:
             strikes += 1
             fastest = max(fastest, ev_speed[i])
+        elif ev_kind[i] == _LINER_FULL:
+            dense += 1
     out[Out.wall_strikes] = strikes
+    out[Out.densified] = dense
     out[Out.fastest_strike] = fastest
     out[Out.largest_wall_force] = np.abs(wf).max() if n > 0 else 0.0
     yend[:] = ys[n - 1]

@@ -89,6 +89,8 @@ class SweepResult:
         The largest impact speed of a strike [m/s] (0 without strikes).
     largest_wall_force : numpy.ndarray
         The largest wall force on the payload [N].
+    densified : numpy.ndarray
+        Times a liner was crushed to its densification [-] (wall law ``"liner"``).
     t_eval : numpy.ndarray or None
         The times [s] at which the series were kept; None without ``t_eval``.
     series : mapping of str to numpy.ndarray, or None
@@ -118,6 +120,7 @@ class SweepResult:
     wall_strikes: np.ndarray
     fastest_strike: np.ndarray
     largest_wall_force: np.ndarray
+    densified: np.ndarray
     t_eval: np.ndarray | None
     series: MappingProxyType | None
     base: DropParams
@@ -460,6 +463,7 @@ def _run_points(points, axes, shape, base, *, t_end, variant, rtol, atol_scale, 
         lowest_ground_force=lane(Out.lowest_ground_force),
         wall_strikes=lane(Out.wall_strikes), fastest_strike=lane(Out.fastest_strike),
         largest_wall_force=lane(Out.largest_wall_force),
+        densified=lane(Out.densified),
     )
     for arr in list(result.values()) + list(energy.values()):
         arr.setflags(write=False)
