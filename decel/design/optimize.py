@@ -23,7 +23,7 @@ from scipy.stats import qmc
 
 from decel.analysis.phases import largest_penetration
 from decel.constants import G
-from decel.design.certify import Certificate, certify, envelope
+from decel.design.certify import Certificate, certify, envelope, variable_margins
 from decel.design.evaluation import Evaluation, concat, evaluate
 from decel.design.problem import Problem, scenario_drops
 from decel.model.params import DropParams
@@ -117,7 +117,8 @@ class Design:
     certificate : Certificate
         The optimum re-simulated with bounded steps on the dense envelope of the problem's
         scenarios (:func:`decel.design.certify`): its margin to the wall [mm], worst
-        scenario and peak; ``certificate.certified`` is True.
+        scenario and peak, and each variable's margin to the strike boundary
+        (``certificate.margins``); ``certificate.certified`` is True.
     rounds : int
         Searches run [-]: 1 if the first optimum held on the envelope, more if the
         envelope's worst scenarios had to be added (at most 4).
@@ -289,6 +290,8 @@ def optimize(problem: Problem, *, samples: int = 2048, seed: int = 0,
             f"e.g. H = {cert.failing_scenarios[0][0]:g} m on "
             f"{cert.failing_scenarios[0][1].name if cert.failing_scenarios[0][1] else 'the base'}"
             "); widen the bounds or give the payload more rattle space")
+    # the certified optimum's distance, variable by variable, to the strike boundary
+    cert = replace(cert, margins=variable_margins(problem, best, envelope(problem)))
     pareto = _certified_front(problem, all_ev)
     return Design(params=problem.design(best), values=MappingProxyType(best),
                   peak_payload_g=peak, rattle_used=rattle,
