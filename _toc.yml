@@ -36,3 +36,4 @@ parts:
       - file: book/notation
       - file: book/glossary
       - file: book/references
+      - file: book/cite

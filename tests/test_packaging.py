@@ -42,3 +42,21 @@ def test_pyproject_declares_every_runtime_import():
     assert used_bench <= core | bench, f"decel.bench needs {sorted(used_bench - core - bench)}"
     assert core <= used, f"declared but never imported: {sorted(core - used)}"
     assert bench <= used_bench - core, sorted(bench - used_bench)
+
+
+def test_licences_citation_and_changelog_name_one_version():
+    """Issue 22, item 6: a licence for the code (MIT, as pyproject declares) and for the text
+    (CC BY 4.0), a CITATION.cff, a how-to-cite page and a changelog, all with the package's
+    version."""
+    root = ROOT
+    meta = tomllib.loads((root / "pyproject.toml").read_text())["project"]
+    version = meta["version"]
+    assert meta["license"]["text"] == "MIT"
+    assert "MIT License" in (root / "LICENSE").read_text()
+    assert "CC BY 4.0" in (root / "LICENSE-text.md").read_text()
+    cff = (root / "CITATION.cff").read_text()
+    assert re.search(rf'^version: "{re.escape(version)}"$', cff, re.M)
+    assert "license: MIT" in cff
+    cite = (root / "book" / "cite.md").read_text()
+    assert f"version {version}" in cite and f"`decel` {version}" in cite
+    assert f"## {version}" in (root / "CHANGELOG.md").read_text()
