@@ -192,6 +192,7 @@ def test_shell_frequencies_scale_with_sqrt_e():
 def test_spring_explorer_linear_stiffness_and_bounds():
     box = spring_force_explorer()
     assert box.data["k1"] == pytest.approx(0.0, abs=1e-9)  # l1 = l0: no linear stiffness
+    assert "-0 N/m" not in box.readout.value and "k1 = -f'(0) = <b>0 N/m" in box.readout.value
     box.controls["ratio"].value = 1.25
     k = box.controls["k"].value
     assert box.data["k1"] == pytest.approx(4.0 * k * (1.0 - 1.0 / 1.25))

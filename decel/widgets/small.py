@@ -121,7 +121,9 @@ def compute_spring_force(values: Mapping[str, object]) -> dict[str, object]:
     z = np.linspace(-_Z_SPAN * l1, _Z_SPAN * l1, _Z_POINTS)
     c = springs.force_series_coefficients(k=k, l0=l0, l1=l1, order=3)
     return {"z": z, "f": springs.force(z, k=k, l0=l0, l1=l1), "linear": c[1] * z,
-            "no_pretension": springs.force(z, k=k, l0=l0, l1=l0), "k1": -c[1], "k3": -c[3],
+            # + 0.0: no "-0 N/m" without pretension (-c[1] is -0.0 there)
+            "no_pretension": springs.force(z, k=k, l0=l0, l1=l0), "k1": -c[1] + 0.0,
+            "k3": -c[3] + 0.0,
             "l1": l1}
 
 
