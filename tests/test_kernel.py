@@ -270,7 +270,7 @@ print(repr(decel.simulate(p, t_end=0.3).peak_payload_acceleration))
 @pytest.mark.slow
 def test_an_edit_of_the_model_reaches_the_cached_engine(tmp_path):
     """numba keys a cached function on its own source file; the drivers in kernel.py
-    inline the model of equations.py. The engine's cache is keyed on all its sources
+    inline the model of equations.py and laws.py. The engine's cache is keyed on all its sources
     (decel._jit.ENGINE_STAMP), so an edit of the model alone is compiled in, not served stale
     from the cache: after the spring force is doubled in a copy of the package, its compiled
     run gives the drop its plain-Python run gives (``NUMBA_DISABLE_JIT=1``), not the old
@@ -291,10 +291,10 @@ def test_an_edit_of_the_model_reaches_the_cached_engine(tmp_path):
     before = peak()
     assert before == pytest.approx(decel.simulate(p, t_end=0.3).peak_payload_acceleration,
                                    rel=1e-12)
-    source = tmp_path / "decel" / "model" / "equations.py"
+    source = tmp_path / "decel" / "model" / "laws.py"  # the spring force's one source
     text = source.read_text()
-    assert text.count("f = -4.0 * par.k * z") == 1
-    source.write_text(text.replace("f = -4.0 * par.k * z", "f = -8.0 * par.k * z"))
+    assert text.count("return -4.0 * par.k * z") == 1
+    source.write_text(text.replace("return -4.0 * par.k * z", "return -8.0 * par.k * z"))
     after = peak()
     assert abs(after / before - 1.0) > 1e-4  # the edit shows
     assert after == pytest.approx(peak(NUMBA_DISABLE_JIT="1"), rel=1e-9)
