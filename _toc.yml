@@ -25,6 +25,7 @@ parts:
     numbered: true
     chapters:
       - file: book/design
+      - file: book/cushions
       - file: book/calibration
       - file: book/project
   - caption: Teaching

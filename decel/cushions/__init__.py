@@ -12,7 +12,9 @@ of the rest of the book, free fall -1), the stroke used and whether it bottoms o
   liner (:mod:`decel.contact.liner`);
 - :mod:`decel.cushions.airbag`: a sealed or vented airbag (adiabatic gas, orifice outflow,
   choked above the critical pressure ratio);
-- :mod:`decel.cushions.decelerator`: the book's decelerator, its admissible model.
+- :mod:`decel.cushions.decelerator`: the book's decelerator, its admissible model;
+- :mod:`decel.cushions.compare`: all of them sized to one design point and dropped over a
+  range of speeds.
 
 Examples
 --------
@@ -24,8 +26,9 @@ Examples
 from decel.cushions.airbag import AIR, Airbag, airbag
 from decel.cushions.base import CushionResult, stroke_efficiency
 from decel.cushions.bounds import ideal, linear_spring, power_spring
+from decel.cushions.compare import Comparison, compare
 from decel.cushions.decelerator import decelerator
 from decel.cushions.pad import Pad, pad
 
 __all__ = ["CushionResult", "stroke_efficiency", "ideal", "linear_spring", "power_spring",
-           "Pad", "pad", "Airbag", "airbag", "AIR", "decelerator"]
+           "Pad", "pad", "Airbag", "airbag", "AIR", "decelerator", "compare", "Comparison"]

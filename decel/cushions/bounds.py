@@ -105,7 +105,7 @@ def power_spring(mass: float, speed: float, stroke: float, *, exponent: float,
         else:
             hi = mid
     x = hi
-    bottomed = x > s
+    bottomed = x > s * (1.0 + 1e-9)  # a spring sized to the stroke just reaches its end
     return CushionResult(f"spring x^{n:g}", c * min(x, s) ** n / (m * g), min(x, s), bottomed)
 
 

@@ -18,6 +18,7 @@ from decel.exercises import (
     concrete,
     contact,
     coupled_model,
+    cushions,
     design,
     energy_balance,
     exact_solutions,
@@ -35,7 +36,7 @@ from decel.exercises.base import Exercise, Verdict
 __all__ = ["Exercise", "Verdict", "check", "known", "chapter_modules"]
 
 #: every exercise module of the package (the book's registry orders them)
-_MODULES = (calibration, concrete, contact, coupled_model, design, energy_balance,
+_MODULES = (calibration, concrete, contact, coupled_model, cushions, design, energy_balance,
             exact_solutions, ground_types, interactive, introduction, linearization,
             phase_locking, project, shell_modes, suspension)
 

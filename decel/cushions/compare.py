@@ -1,0 +1,166 @@
+"""Cushions sized to one design point, compared over a range of touchdown speeds.
+
+Every cushion gets the same payload and the same stroke ``S`` [m] (by default the stroke the
+decelerator itself uses at the design speed: its shell's crush plus its springs' travel, from
+its admissible model), and is sized so that at the design speed ``v_d`` it just uses that
+stroke: the constant force ``m g + m v_d^2 / (2 S)``; a linear spring; a crushable pad whose
+plateau is that constant force and whose usable thickness is ``S``; a sealed airbag and a
+vented one, ``S / 0.9`` high, whose footprint is found so that ``v_d`` compresses them by
+``S``. Then each is dropped at every speed of the range, fixed hardware, as it would be in use.
+The bound at each speed is ``G_min = 1 + v^2 / (2 g S)``. A vented bag is rate sensitive: a
+faster touchdown leaves its gas less time to escape, so it can stop the payload sooner at a
+higher speed than at a lower one.
+
+Examples
+--------
+>>> import decel
+>>> dev = decel.presets["concrete-2m"].replace(payload_height=0.05, k=15000.0)
+>>> c = compare(dev.m, [4.0, 6.0], design_speed=6.0, device=dev)
+>>> round(c.efficiency("ideal constant force"), 12)
+1.0
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+from scipy.optimize import brentq
+
+from decel import _validate as v
+from decel.constants import G
+from decel.cushions.airbag import Airbag, airbag
+from decel.cushions.base import CushionResult
+from decel.cushions.bounds import linear_spring
+from decel.cushions.decelerator import decelerator
+from decel.cushions.pad import Pad, pad
+from decel.model.params import DropParams
+
+__all__ = ["Comparison", "compare", "PAD_STRESS", "BAG_FILL", "VENT_SHARE", "BAG_USE"]
+
+PAD_STRESS = 1.0e5  # the pad's crush stress [Pa] (low-density foam or paper honeycomb)
+PAD_STIFFNESS = 1.0e7  # its elastic stiffness [N/m]
+PAD_USE = 0.75  # its usable share of the thickness [-]
+BAG_FILL = 2.0e3  # the bags' gauge fill pressure [Pa]
+BAG_USE = 0.9  # share of a bag's height the design speed compresses [-]
+VENT_SHARE = 0.02  # the vented bag's vent area over its footprint [-]
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """The cushions over the speeds (:func:`compare`).
+
+    Attributes
+    ----------
+    speeds : numpy.ndarray
+        Touchdown speeds [m/s], increasing, the design speed among them.
+    stroke : float
+        The stroke every cushion has [m].
+    design_speed : float
+        The speed they are sized to [m/s].
+    mass : float
+        The payload [kg].
+    bound : numpy.ndarray
+        ``G_min`` at each speed, force over weight [-].
+    results : mapping of str to tuple of CushionResult
+        Cushion -> its result at each speed.
+    sizing : mapping of str to str
+        Cushion -> its sized parameters, in words.
+    """
+
+    speeds: np.ndarray
+    stroke: float
+    design_speed: float
+    mass: float
+    bound: np.ndarray
+    results: MappingProxyType
+    sizing: MappingProxyType
+
+    def peaks(self, name: str) -> np.ndarray:
+        """Peak force over weight of cushion ``name`` at each speed [-]."""
+        return np.array([r.peak_force_over_weight for r in self.results[name]])
+
+    def efficiency(self, name: str) -> float:
+        """``(G_min - 1) / (G - 1)`` of cushion ``name`` at the design speed [-]."""
+        i = int(np.flatnonzero(self.speeds == self.design_speed)[0])
+        return float((self.bound[i] - 1.0) / (self.peaks(name)[i] - 1.0))
+
+
+def _sized_bag(mass, speed, stroke, vent_share):
+    h = stroke / BAG_USE
+
+    def used(area):
+        bag = Airbag(area=area, height=h, fill=BAG_FILL, vent_area=vent_share * area)
+        return airbag(mass, speed, bag).stroke_used - stroke
+
+    lo, hi = 1e-4, 10.0
+    area = brentq(used, lo, hi, xtol=1e-9, rtol=1e-9)
+    return Airbag(area=area, height=h, fill=BAG_FILL, vent_area=vent_share * area)
+
+
+def compare(mass: float, speeds: Sequence[float], *, design_speed: float,
+            device: DropParams, stroke: float | None = None, g: float = G) -> Comparison:
+    """Size every cushion to ``design_speed`` and drop it at each of ``speeds``.
+
+    Parameters
+    ----------
+    mass : float
+        The payload [kg], > 0 (the decelerator's own payload mass is used for it).
+    speeds : sequence of float
+        Touchdown speeds [m/s], each > 0.
+    design_speed : float
+        The speed the cushions are sized to [m/s], > 0.
+    device : DropParams
+        The decelerator (with a payload).
+    stroke : float or None, optional
+        The stroke [m]; None (default): the decelerator's own at ``design_speed``.
+    g : float, optional
+        Gravity [m/s^2].
+
+    Returns
+    -------
+    Comparison
+        The peaks, strokes and bottoming of each cushion at each speed, and the bound.
+    """
+    m = v.positive("mass", mass, "kg")
+    vd = v.positive("design_speed", design_speed, "m/s")
+    us = np.array([v.positive("speeds", x, "m/s") for x in speeds])
+    us = np.unique(np.append(us, vd))  # the design speed is one of them
+    dev = decelerator(device, vd)
+    S = dev.stroke_used if stroke is None else v.positive("stroke", stroke, "m")
+    force = m * g + 0.5 * m * vd * vd / S
+    k = (m * vd * vd + 2.0 * m * g * S) / S**2
+    area = force / PAD_STRESS
+    pad_spec = Pad(thickness=S / PAD_USE, stress=PAD_STRESS, area=area, densification=PAD_USE,
+                   stiffness=PAD_STIFFNESS)
+    sealed = _sized_bag(m, vd, S, 0.0)
+    vented = _sized_bag(m, vd, S, VENT_SHARE)
+
+    def ideal_at(u):
+        need = 0.5 * m * u * u / (force - m * g)
+        return CushionResult("ideal constant force", force / (m * g), min(need, S), need > S)
+
+    results = {
+        "ideal constant force": tuple(ideal_at(u) for u in us),
+        "linear spring": tuple(linear_spring(m, u, S, stiffness=k, g=g) for u in us),
+        "crushable pad": tuple(pad(m, u, pad_spec, g=g) for u in us),
+        "sealed airbag": tuple(airbag(m, u, sealed, g=g) for u in us),
+        "vented airbag": tuple(airbag(m, u, vented, g=g) for u in us),
+        "nonlinear decelerator": tuple(decelerator(device, u) for u in us),
+    }
+    sizing = {
+        "ideal constant force": f"F = {force:.4g} N",
+        "linear spring": f"k = {k:.4g} N/m",
+        "crushable pad": f"{1e3 * pad_spec.thickness:.3g} mm thick, {1e4 * area:.3g} cm^2 at "
+                         f"{PAD_STRESS / 1e3:.0f} kPa",
+        "sealed airbag": f"{1e4 * sealed.area:.3g} cm^2, {1e3 * sealed.height:.3g} mm high, "
+                         f"{BAG_FILL / 1e3:g} kPa fill",
+        "vented airbag": f"{1e4 * vented.area:.3g} cm^2, {1e3 * vented.height:.3g} mm high, "
+                         f"vents {100 * VENT_SHARE:g} % of it",
+        "nonlinear decelerator": "the design chapter's certified suspension",
+    }
+    bound = 1.0 + us * us / (2.0 * g * S)
+    return Comparison(speeds=us, stroke=S, design_speed=vd, mass=m, bound=bound,
+                      results=MappingProxyType(results), sizing=MappingProxyType(sizing))
