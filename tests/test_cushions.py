@@ -143,3 +143,21 @@ def test_the_decelerator_on_the_cushions_footing():
     assert r.peak_force_over_weight > ideal(p.m, 6.26, r.stroke_used).peak_force_over_weight
     soft = decelerator(decel.presets["concrete-2m"], 6.26)  # the 13 cm box strikes the floor
     assert soft.bottomed
+
+
+def test_the_design_tool_compares_cushion_types():
+    import decel
+    from decel.design import choose_cushion
+
+    dev = decel.presets["concrete-2m"].replace(payload_height=0.05, k=15000.0)
+    picks = choose_cushion(dev.m, [1.0, 2.0], stroke=0.07, g_limit=200.0, device=dev)
+    names = [p.name for p in picks]
+    assert "ideal constant force" not in names and "nonlinear decelerator" in names
+    meets = [p for p in picks if p.meets]
+    assert meets and all(p.peak <= 200.0 and not p.bottomed for p in meets)
+    assert [p.margin for p in meets] == sorted((p.margin for p in meets), reverse=True)
+    assert all(0.0 < p.efficiency <= 1.0 + 1e-12 for p in picks)
+    # the pad at the top drop is the bound: its efficiency is 1
+    assert next(p for p in picks if p.name == "crushable pad").efficiency == pytest.approx(1.0)
+    with pytest.raises(ValueError, match=r"g_limit \[-\]"):
+        choose_cushion(dev.m, [1.0], stroke=0.07, g_limit=1.0, device=dev)

@@ -159,7 +159,8 @@ def compare(mass: float, speeds: Sequence[float], *, design_speed: float,
                          f"{BAG_FILL / 1e3:g} kPa fill",
         "vented airbag": f"{1e4 * vented.area:.3g} cm^2, {1e3 * vented.height:.3g} mm high, "
                          f"vents {100 * VENT_SHARE:g} % of it",
-        "nonlinear decelerator": "the design chapter's certified suspension",
+        "nonlinear decelerator": (f"k = {device.k:.4g} N/m, l1/l0 = {device.l1 / device.l0:.3g},"
+                                  f" alpha = {device.alpha:.3g} N s/m"),
     }
     bound = 1.0 + us * us / (2.0 * g * S)
     return Comparison(speeds=us, stroke=S, design_speed=vd, mass=m, bound=bound,

@@ -9,6 +9,8 @@
 - :func:`certify`: a design re-simulated with bounded steps on that envelope (heights every
   0.1 m, grounds between the listed ones), its margin to the wall [mm] and, on request,
   each variable's margin to the strike boundary;
+- :func:`choose_cushion`: every cushion type of :mod:`decel.cushions` sized to an envelope
+  of drops and judged against a g limit, best margin first;
 - :func:`sensitivity`: Sobol' indices of the optimum's peak g to uncertain inputs, with
   bootstrap confidence intervals.
 
@@ -23,6 +25,7 @@ Examples
 """
 
 from decel.design.certify import Certificate, VariableMargin, certify, envelope
+from decel.design.cushions import CushionChoice, choose_cushion
 from decel.design.optimize import (
     Design,
     Evaluation,
@@ -36,4 +39,5 @@ from decel.design.sensitivity import Sensitivity, sensitivity
 
 __all__ = ["Problem", "VARIABLES", "OBJECTIVES", "scenario_drops", "optimize", "Design",
            "ParetoPoint", "evaluate", "Evaluation", "NoFeasibleDesign", "sensitivity",
-           "Sensitivity", "certify", "envelope", "Certificate", "VariableMargin"]
+           "Sensitivity", "certify", "envelope", "Certificate", "VariableMargin",
+           "choose_cushion", "CushionChoice"]

@@ -1,0 +1,120 @@
+"""Which cushion for this payload? Every type sized to the worst drop of an envelope, judged
+against a g limit with its margin and its distance to the bound.
+
+For a payload of mass ``m``, drop heights, a stroke ``S`` and a g limit (force over weight),
+each cushion of :mod:`decel.cushions` is sized to the highest drop with the stroke
+(:func:`decel.cushions.compare`'s sizing) and dropped from every height of the envelope; the
+decelerator is the given design, dropped on each of its grounds. A cushion **meets** the limit
+when it never bottoms out and its largest peak stays under the limit; its **margin** is
+``1 - peak / limit``; its **efficiency** ``(G_min - 1) / (G - 1)`` at the highest drop.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from decel import _validate as v
+from decel.analysis.ground import Ground, on_ground
+from decel.cushions import compare, decelerator
+from decel.model.params import DropParams, impact_speed
+
+__all__ = ["CushionChoice", "choose_cushion"]
+
+
+@dataclass(frozen=True)
+class CushionChoice:
+    """One cushion judged on the envelope (:func:`choose_cushion`).
+
+    Attributes
+    ----------
+    name : str
+        The cushion.
+    sizing : str
+        Its sized parameters, in words.
+    peak : float
+        Its largest peak over the envelope, force over weight [-].
+    bottomed : bool
+        It bottoms out somewhere in the envelope.
+    meets : bool
+        It never bottoms out and its peak stays under the limit.
+    margin : float
+        ``1 - peak / g_limit`` [-] (negative: over the limit).
+    efficiency : float
+        ``(G_min - 1) / (G - 1)`` at the highest drop [-].
+    """
+
+    name: str
+    sizing: str
+    peak: float
+    bottomed: bool
+    meets: bool
+    margin: float
+    efficiency: float
+
+
+def choose_cushion(mass: float, heights: Sequence[float], *, stroke: float, g_limit: float,
+                   device: DropParams, grounds: Sequence[Ground | None] = (None,)
+                   ) -> tuple[CushionChoice, ...]:
+    """Every cushion type sized to the envelope's highest drop, best margin first.
+
+    Parameters
+    ----------
+    mass : float
+        The payload [kg], > 0.
+    heights : sequence of float
+        Drop heights [m], > 0.
+    stroke : float
+        The room every cushion has [m], > 0.
+    g_limit : float
+        Largest allowed peak, force over weight [-], > 1.
+    device : DropParams
+        The decelerator to compare (a design, e.g. ``decel.design.optimize(...).params``).
+    grounds : sequence of Ground or None, optional
+        The decelerator's grounds (None: its own contact); the other cushions stand between
+        payload and ground and are taken on a rigid one.
+
+    Returns
+    -------
+    tuple of CushionChoice
+        The cushions that meet the limit first, by decreasing margin, then the others (the
+        ideal constant force is the bound each efficiency is measured against, not listed).
+
+    Examples
+    --------
+    >>> import decel
+    >>> dev = decel.presets["concrete-2m"].replace(payload_height=0.05, k=15000.0)
+    >>> best = choose_cushion(dev.m, [1.0, 2.0], stroke=0.07, g_limit=200.0, device=dev)[0]
+    >>> best.meets
+    True
+    """
+    m = v.positive("mass", mass, "kg")
+    hs = [v.positive("heights", h, "m") for h in heights]
+    if not hs:
+        raise ValueError("heights: no drop height [m]")
+    S = v.positive("stroke", stroke, "m")
+    limit = v.positive("g_limit", g_limit, "-")
+    if limit <= 1.0:
+        raise ValueError(f"g_limit [-] = {limit!r}: force over weight; must exceed 1 (the "
+                         "payload's own weight)")
+    speeds = [impact_speed(h) for h in hs]
+    top = max(speeds)
+    c = compare(m, speeds, design_speed=top, device=device, stroke=S)
+    out = []
+    for name, results in c.results.items():
+        if name == "ideal constant force":  # the bound, not a cushion one can build
+            continue
+        peaks = c.peaks(name)
+        bottomed = any(r.bottomed for r in results)
+        if name == "nonlinear decelerator":
+            runs = [decelerator(device if g is None else on_ground(device, g), u)
+                    for u in speeds for g in grounds]
+            peaks = np.array([r.peak_force_over_weight for r in runs])
+            bottomed = any(r.bottomed for r in runs)
+        peak = float(np.max(peaks))
+        out.append(CushionChoice(name=name, sizing=c.sizing[name], peak=peak,
+                                 bottomed=bottomed, meets=(not bottomed) and peak <= limit,
+                                 margin=1.0 - peak / limit, efficiency=c.efficiency(name)))
+    return tuple(sorted(out, key=lambda x: (not x.meets, -x.margin)))
