@@ -156,7 +156,9 @@ def test_the_design_tool_compares_cushion_types():
     meets = [p for p in picks if p.meets]
     assert meets and all(p.peak <= 200.0 and not p.bottomed for p in meets)
     assert [p.margin for p in meets] == sorted((p.margin for p in meets), reverse=True)
-    assert all(0.0 < p.efficiency <= 1.0 + 1e-12 for p in picks)
+    assert all(0.0 <= p.efficiency <= 1.0 + 1e-12 for p in picks)
+    assert all(p.efficiency > 0.0 for p in meets)  # a bottomed one has no peak: efficiency 0
+    assert all(p.peak == math.inf for p in picks if p.bottomed)  # reported as bottomed
     # the pad at the top drop is the bound: its efficiency is 1
     assert next(p for p in picks if p.name == "crushable pad").efficiency == pytest.approx(1.0)
     with pytest.raises(ValueError, match=r"g_limit \[-\]"):

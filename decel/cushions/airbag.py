@@ -120,8 +120,8 @@ def airbag(mass: float, speed: float, bag: Airbag = Airbag(), *, g: float = G,
     Returns
     -------
     CushionResult
-        Peak force over weight, the largest compression [m], and whether the bag bottomed
-        out (compressed to 1 % of its height).
+        Peak force over weight (``inf`` if the bag bottoms out, compressed to 1 % of its
+        height), the largest compression [m], and whether it bottomed out.
 
     Examples
     --------
@@ -166,4 +166,5 @@ def airbag(mass: float, speed: float, bag: Airbag = Airbag(), *, g: float = G,
                        for xi, mi in zip(sol.y[0], sol.y[2])])
     bottomed = sol.t_events[1].size > 0
     name = "vented airbag" if bag.vent_area > 0.0 else "sealed airbag"
-    return CushionResult(name, float(forces.max()) / (m * g), float(x.max()), bottomed)
+    peak = math.inf if bottomed else float(forces.max()) / (m * g)
+    return CushionResult(name, peak, float(x.max()), bottomed)

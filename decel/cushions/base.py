@@ -19,7 +19,9 @@ class CushionResult:
     name : str
         The cushion [-].
     peak_force_over_weight : float
-        The largest force on the payload over its weight, ``F / (m g)`` [-] (at rest: 1).
+        The largest force on the payload over its weight, ``F / (m g)`` [-] (at rest: 1);
+        ``inf`` when the cushion bottoms out: it then has no peak of its own (what stops the
+        payload is whatever lies behind it), and is reported as bottomed, not as a peak.
     stroke_used : float
         How far the payload travelled while the cushion stopped it [m].
     bottomed : bool

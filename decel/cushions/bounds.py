@@ -15,6 +15,8 @@ A spring ``F = c x^n`` sized so that the payload stops exactly at ``S`` stores
 
 from __future__ import annotations
 
+import math
+
 from decel import _validate as v
 from decel.constants import G
 from decel.cushions.base import CushionResult
@@ -75,8 +77,7 @@ def power_spring(mass: float, speed: float, stroke: float, *, exponent: float,
     -------
     CushionResult
         The peak force over weight at the largest compression, the compression, and
-        whether it exceeds the stroke (then the peak is the spring's force at the stroke
-        end, and the rest of the energy goes into what is behind it).
+        whether it exceeds the stroke (then it bottoms out: the peak is ``inf``).
 
     Examples
     --------
@@ -106,7 +107,8 @@ def power_spring(mass: float, speed: float, stroke: float, *, exponent: float,
             hi = mid
     x = hi
     bottomed = x > s * (1.0 + 1e-9)  # a spring sized to the stroke just reaches its end
-    return CushionResult(f"spring x^{n:g}", c * min(x, s) ** n / (m * g), min(x, s), bottomed)
+    peak = math.inf if bottomed else c * x**n / (m * g)
+    return CushionResult(f"spring x^{n:g}", peak, min(x, s), bottomed)
 
 
 def linear_spring(mass: float, speed: float, stroke: float, *, stiffness: float | None = None,

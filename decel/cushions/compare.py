@@ -22,6 +22,7 @@ Examples
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from types import MappingProxyType
@@ -140,7 +141,9 @@ def compare(mass: float, speeds: Sequence[float], *, design_speed: float,
 
     def ideal_at(u):
         need = 0.5 * m * u * u / (force - m * g)
-        return CushionResult("ideal constant force", force / (m * g), min(need, S), need > S)
+        over = need > S * (1.0 + 1e-9)
+        return CushionResult("ideal constant force", math.inf if over else force / (m * g),
+                             min(need, S), over)
 
     results = {
         "ideal constant force": tuple(ideal_at(u) for u in us),

@@ -3,6 +3,8 @@ variant), the payload's peak and the stroke it used."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from decel import _validate as v
@@ -19,9 +21,10 @@ T_DECELERATOR = 0.3  # simulated time of one drop [s]
 def decelerator(params: DropParams, speed: float, *, t_end: float = T_DECELERATOR
                 ) -> CushionResult:
     """The decelerator ``params`` touching down at ``speed``: the payload's peak as force over
-    weight (its kinematic peak plus 1), the stroke its payload used (its fall from the
-    touchdown to its lowest point: the shell's crush plus the springs' travel), and whether
-    it struck the container's wall (the decelerator's bottoming out).
+    weight (its kinematic peak plus 1; ``inf`` if the payload strikes the container's wall,
+    the decelerator's bottoming out, whose peak the wall's law sets), the stroke its payload
+    used (its fall from the touchdown to its lowest point: the shell's crush plus the
+    springs' travel), and whether it struck.
 
     Parameters
     ----------
@@ -53,5 +56,5 @@ def decelerator(params: DropParams, speed: float, *, t_end: float = T_DECELERATO
     lowest = int(np.argmin(height))
     used = float(height[0] - height[lowest])
     struck = any(e.kind == "wall" for e in r.events)
-    return CushionResult("nonlinear decelerator", r.peak_payload_acceleration / G + 1.0, used,
-                         struck)
+    peak = math.inf if struck else r.peak_payload_acceleration / G + 1.0
+    return CushionResult("nonlinear decelerator", peak, used, struck)

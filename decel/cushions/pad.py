@@ -13,6 +13,7 @@ Solids*, ch. 5).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from decel import _validate as v
@@ -71,8 +72,9 @@ def pad(mass: float, speed: float, p: Pad = Pad(), *, g: float = G) -> CushionRe
     Returns
     -------
     CushionResult
-        Peak force over weight, the stroke used (crush plus the elastic part) [m], and
-        whether the pad densified.
+        Peak force over weight (``inf`` if the pad is crushed through to its
+        densification: it bottoms out), the stroke used (crush plus the elastic part) [m],
+        and whether it densified.
 
     Examples
     --------
@@ -83,4 +85,5 @@ def pad(mass: float, speed: float, p: Pad = Pad(), *, g: float = G) -> CushionRe
     s = strike(mass, speed, stress=p.stress, area=p.area, thickness=p.thickness,
                densification=p.densification, stiffness=p.stiffness, g=g)
     used = s.crush + s.peak_force / p.stiffness
-    return CushionResult("crushable pad", s.peak_force / (mass * g), used, s.densified)
+    peak = math.inf if s.densified else s.peak_force / (mass * g)  # crushed through
+    return CushionResult("crushable pad", peak, used, s.densified)

@@ -11,6 +11,8 @@ from decel.figures.style import figure, label
 
 __all__ = ["plot_comparison", "OPERATING_POINTS", "CUSHION_COLOURS"]
 
+_TOP = 1.0e3  # top of the figure's axis, where a cushion that bottoms out is marked [-]
+
 #: operating points, touchdown speed ranges [m/s] (typical values quoted for each use)
 OPERATING_POINTS = {
     "small parafoil payloads": (4.1, 4.6),
@@ -30,8 +32,9 @@ CUSHION_COLOURS = {
 
 def plot_comparison(c) -> Figure:
     """Peak force over weight [-] against touchdown speed [m/s] for each cushion of the
-    comparison ``c`` (:func:`decel.cushions.compare`), hollow where it bottoms out, with the
-    bound ``G_min`` (dashed), the design speed and the operating points (shaded).
+    comparison ``c`` (:func:`decel.cushions.compare`), a cross at the top where it bottoms
+    out (it has no peak of its own there), with the bound ``G_min`` (dashed), the design
+    speed and the operating points (shaded).
 
     Parameters
     ----------
@@ -59,13 +62,18 @@ def plot_comparison(c) -> Figure:
         col = CUSHION_COLOURS.get(name, "0.2")
         peaks = c.peaks(name)
         bottomed = np.array([r.bottomed for r in results])
-        ax.plot(c.speeds, peaks, "-", color=col, lw=1.6, label=name)
-        ax.plot(c.speeds[~bottomed], peaks[~bottomed], "o", color=col, ms=4)
-        ax.plot(c.speeds[bottomed], peaks[bottomed], "o", mfc="white", color=col, ms=5)
+        ok = ~bottomed
+        ideal = name == "ideal constant force"  # drawn over the pad, which sits on it
+        ax.plot(c.speeds[ok], peaks[ok], ":" if ideal else "o-", color=col,
+                lw=2.6 if ideal else 1.6, ms=4, label=name, zorder=5 if ideal else 3)
+        if bottomed.any():  # no peak of its own: marked at the top, as bottomed
+            ax.plot(c.speeds[bottomed], np.full(bottomed.sum(), _TOP), "x", color=col, ms=6,
+                    clip_on=False)
     ax.plot(c.speeds, c.bound, "k--", lw=1.2, label="bound G_min = 1 + v^2 / (2 g S)")
     ax.axvline(c.design_speed, color="k", lw=0.8, ls=":")
     ax.set_yscale("log")
-    top = ax.get_ylim()[1]
+    ax.set_ylim(top=_TOP)
+    top = _TOP
     for name, (lo, hi) in OPERATING_POINTS.items():
         ax.text(0.5 * (lo + hi), top, name, rotation=90, va="top", ha="center", fontsize=8,
                 color="0.35")
