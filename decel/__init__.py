@@ -13,7 +13,9 @@ The package is layered; each layer imports only from the layers above it in this
    event-driven), :func:`sweep` and :func:`sweep_points` (many drops, batched);
 4. analysis of runs, :mod:`decel.analysis`: impact phases, phase locking, ground models,
    dissipation rates; and, on the same layer, design (:mod:`decel.design`: robust optimum,
-   Pareto front, sensitivity) and calibration on measured drops (:mod:`decel.fit`);
+   Pareto front, certificates, sensitivity, the choice of a cushion), calibration on measured
+   drops (:mod:`decel.fit`) and other cushions on the decelerator's footing
+   (:mod:`decel.cushions`);
 5. the paper, :mod:`decel.paper`: parameter sets (``decel.presets``), claims, the ledger
    (``decel.claims``), the report;
 6. the book's layer: :mod:`decel.figures`, :mod:`decel.exercises`, :mod:`decel.widgets`.

@@ -23,7 +23,7 @@ LAYERS = {
     "decel.symbolic": 1,
     "decel.model": 2,
     "decel.solvers": 3,
-    "decel.analysis": 4, "decel.fit": 4, "decel.design": 4,
+    "decel.analysis": 4, "decel.fit": 4, "decel.design": 4, "decel.cushions": 4,
     "decel.paper": 5,
     "decel.figures": 6, "decel.exercises": 6, "decel.widgets": 6,
     "decel.bench": 7,
