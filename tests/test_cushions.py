@@ -161,5 +161,7 @@ def test_the_design_tool_compares_cushion_types():
     assert all(p.peak == math.inf for p in picks if p.bottomed)  # reported as bottomed
     # the pad at the top drop is the bound: its efficiency is 1
     assert next(p for p in picks if p.name == "crushable pad").efficiency == pytest.approx(1.0)
+    assert all("meets 200" in p.why for p in meets)
+    assert all("bottoms out at H = " in p.why for p in picks if p.bottomed)
     with pytest.raises(ValueError, match=r"g_limit \[-\]"):
         choose_cushion(dev.m, [1.0], stroke=0.07, g_limit=1.0, device=dev)

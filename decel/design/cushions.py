@@ -44,6 +44,9 @@ class CushionChoice:
         ``1 - peak / g_limit`` [-] (negative: over the limit).
     efficiency : float
         ``(G_min - 1) / (G - 1)`` at the highest drop [-].
+    why : str
+        Why it meets the limit or not, in words (where it bottoms out, by how much it
+        misses the limit, or its margin and efficiency).
     """
 
     name: str
@@ -53,6 +56,7 @@ class CushionChoice:
     meets: bool
     margin: float
     efficiency: float
+    why: str = ""
 
 
 def choose_cushion(mass: float, heights: Sequence[float], *, stroke: float, g_limit: float,
@@ -107,14 +111,26 @@ def choose_cushion(mass: float, heights: Sequence[float], *, stroke: float, g_li
         if name == "ideal constant force":  # the bound, not a cushion one can build
             continue
         peaks = c.peaks(name)
-        bottomed = any(r.bottomed for r in results)
+        where = [h for h, r in zip(hs, (results[list(c.speeds).index(u)] for u in speeds))
+                 if r.bottomed]
         if name == "nonlinear decelerator":
-            runs = [decelerator(device if g is None else on_ground(device, g), u)
-                    for u in speeds for g in grounds]
-            peaks = np.array([r.peak_force_over_weight for r in runs])
-            bottomed = any(r.bottomed for r in runs)
+            runs = [(h, decelerator(device if g is None else on_ground(device, g), u))
+                    for h, u in zip(hs, speeds) for g in grounds]
+            peaks = np.array([r.peak_force_over_weight for _, r in runs])
+            where = [h for h, r in runs if r.bottomed]
+        bottomed = bool(where)
         peak = float(np.max(peaks))
+        eff = c.efficiency(name)
+        if bottomed:
+            why = ("bottoms out (strikes its wall)" if name == "nonlinear decelerator" else
+                   "bottoms out") + " at H = " + ", ".join(f"{h:g}" for h in
+                                                            sorted(set(where))) + " m"
+        elif peak > limit:
+            why = f"its peak {peak:.4g} exceeds the limit {limit:g} by {peak / limit - 1:.0%}"
+        else:
+            why = (f"meets {limit:g} with {1 - peak / limit:.0%} margin; {eff:.0%} of the way "
+                   "to the bound")
         out.append(CushionChoice(name=name, sizing=c.sizing[name], peak=peak,
                                  bottomed=bottomed, meets=(not bottomed) and peak <= limit,
-                                 margin=1.0 - peak / limit, efficiency=c.efficiency(name)))
+                                 margin=1.0 - peak / limit, efficiency=eff, why=why))
     return tuple(sorted(out, key=lambda x: (not x.meets, -x.margin)))
