@@ -61,6 +61,21 @@ WALL_ALTERNATIVES = MappingProxyType({
 _EPS_POLE = 1e-14  # distance of the upper end from the pole chi = 1 / e [-]
 
 
+def _scaled_strike(chi: float):
+    """The scaled free strike ``x'' = -x (1 + chi x')``, ``x(0) = 0``, ``x'(0) = 1``, up to
+    the penetration's return to zero (scipy's result, with its dense output)."""
+
+    def rhs(t, y):
+        return [y[1], -y[0] * (1.0 + chi * y[1])]
+
+    def back(t, y):
+        return y[0]
+
+    back.terminal, back.direction = True, -1.0
+    return solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], events=back, rtol=1e-11, atol=1e-13,
+                     first_step=1e-6, max_step=0.01, dense_output=True)
+
+
 def free_strike_restitution(chi: float) -> float:
     """Restitution [-] of a free strike on ``F = k d (1 + chi d' / v_in)``.
 
@@ -83,16 +98,7 @@ def free_strike_restitution(chi: float) -> float:
     chi = v.nonnegative("chi", chi, "-")
     if chi == 0.0:
         return 1.0
-
-    def rhs(t, y):
-        return [y[1], -y[0] * (1.0 + chi * y[1])]
-
-    def back(t, y):
-        return y[0]
-
-    back.terminal, back.direction = True, -1.0
-    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], events=back, rtol=1e-11, atol=1e-13,
-                    first_step=1e-6, max_step=0.05)
+    sol = _scaled_strike(chi)
     if sol.t_events[0].size == 0:
         return 0.0  # the wall kept the payload (no rebound within 50 time units)
     return float(-sol.y_events[0][0][1])
@@ -127,16 +133,7 @@ def free_strike_peak(restitution: float) -> float:
     chi = damping_factor(restitution)
     if chi == 0.0:
         return 1.0
-
-    def rhs(t, y):
-        return [y[1], -y[0] * (1.0 + chi * y[1])]
-
-    def back(t, y):
-        return y[0]
-
-    back.terminal, back.direction = True, -1.0
-    sol = solve_ivp(rhs, (0.0, 50.0), [0.0, 1.0], events=back, rtol=1e-10, atol=1e-12,
-                    dense_output=True, max_step=0.01)
+    sol = _scaled_strike(chi)
     t = np.linspace(0.0, sol.t[-1], 20001)
     x, u = sol.sol(t)
     return float(np.max(x * (1.0 + chi * u)))

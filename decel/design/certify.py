@@ -263,7 +263,7 @@ def certify(problem: Problem, values: Mapping[str, float], *,
             bad.append((-math.inf, (height, ground)))
             continue
         step_max, graze_min = max(step_max, step), min(graze_min, graze)
-        struck = sum(e.kind == ("liner-full" if problem.lined else "wall") for e in r.events)
+        struck = sum(e.kind == problem.strike_kind for e in r.events)
         strikes += struck
         d = -largest_penetration(r) + problem.wall_margin  # to the real wall
         if d < margin:

@@ -170,7 +170,7 @@ def _check(problem: Problem, values: Mapping[str, float]
         except SolverError:
             return None
         d = largest_penetration(r)
-        if any(e.kind == _strike_kind(problem) for e in r.events) or d > 0.0:
+        if any(e.kind == problem.strike_kind for e in r.events) or d > 0.0:
             return None
         peak = max(peak, r.peak_payload_acceleration / G)
         rattle = max(rattle, float(-np.min(r.z)))
@@ -178,11 +178,6 @@ def _check(problem: Problem, values: Mapping[str, float]
     if problem.g_limit is not None and peak > problem.g_limit:
         return None
     return peak, rattle, pen
-
-
-def _strike_kind(problem: Problem) -> str:
-    """The event a design must not have: a wall strike, or with a liner its densification."""
-    return "liner-full" if problem.lined else "wall"
 
 
 def _pareto(ev: Evaluation) -> np.ndarray:

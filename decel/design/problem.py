@@ -254,6 +254,12 @@ class Problem:
         ``"liner-full"`` event) or reach the wall behind it."""
         return self.base.wall_law == "liner"
 
+    @property
+    def strike_kind(self) -> str:
+        """The event a design must not have: a wall strike (``"wall"``), or with a liner
+        its densification (``"liner-full"``)."""
+        return "liner-full" if self.lined else "wall"
+
     def guarded(self, params: DropParams) -> DropParams:
         """``params`` with the payload fattened by ``wall_margin`` on each side [m]: the
         drop the search and the certificate judge, so that "the fattened payload strikes"
