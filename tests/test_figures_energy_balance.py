@@ -200,3 +200,14 @@ def test_validation_messages(fine):
         figs.plot_balance_detail({"x": fine["paper"]}, t_max=0.0)
     with pytest.raises(ValueError, match=r"the container has not lifted off"):
         ex.first_lift(simulate(EB, t_end=0.005))
+
+
+@pytest.mark.parametrize("wall", [dict(wall_law="hunt-crossley"), dict(wall_law="liner")])
+def test_the_wall_power_integrates_to_its_channel_on_every_wall_law(wall):
+    """The wall's power, from each segment's mode and the law's own damping (or a crushing
+    liner's plateau force), integrates to the budget's wall channel."""
+    r = simulate(EB.replace(**wall), t_end=0.05, max_step=2e-6, rtol=1e-10)
+    w = figs.dissipation_rates(r)
+    total = r.energy["wall_damping"][-1]
+    assert total > 0.0
+    assert _cumtrapz(r.t, w["wall_damping"])[-1] == pytest.approx(total, rel=2e-3)

@@ -8,29 +8,36 @@ from __future__ import annotations
 
 import numpy as np
 
-from decel.contact.wall import damping_factor
 from decel.model.energy import DISSIPATION_KEYS
 from decel.model.equations import contact_elastic
-from decel.model.laws import suspension_force
+from decel.model.laws import suspension_force, wall_damping
+from decel.model.layout import param_record
 from decel.model.params import DropParams
 from decel.solvers.drop import DropResult
 
 __all__ = ["dissipation_rates"]
 
 
-def _wall_damping(r: DropResult) -> np.ndarray:
-    """The wall law's damping coefficient ``c`` [N s/m^2] at each sample of ``r``: ``c_wall``
-    for ``"hunt-crossley"``, ``chi k_wall / v_in`` for ``"restitution"`` with ``v_in`` the
-    impact speed of the strike whose segment holds the sample (0 outside strikes)."""
+def _wall_power(r: DropResult, pen) -> np.ndarray:
+    """Power [W] of the wall law's losses at each sample of ``r``, segment by segment (the
+    segment's mode says which wall is struck, at what speed, and whether a liner crushes):
+    ``c d d'^2`` with the law's own damping coefficient
+    (:func:`decel.model.laws.wall_damping`), or a crushing liner's ``sigma A d'``."""
     p = r.params
-    if p.wall_law != "restitution":
-        return np.full_like(r.t, p.c_wall)
-    chi = damping_factor(p.wall_restitution)
-    starts = np.array([s.t0 for s in r.segments])
-    c_seg = np.array([chi * p.k_wall / s.mode.strike if s.mode.strike > 0.0 else 0.0
-                      for s in r.segments])
-    idx = np.clip(np.searchsorted(starts, r.t, side="right") - 1, 0, len(starts) - 1)
-    return c_seg[idx]
+    rec = param_record(p)
+    db, db_dot, dt, dt_dot = pen
+    out = np.zeros_like(r.t)
+    for j, seg in enumerate(r.segments):
+        mode = seg.mode
+        sel = r.segment == j
+        if mode.wall == 0 or not sel.any():
+            continue
+        d, rate = (db[sel], db_dot[sel]) if mode.wall < 0 else (dt[sel], dt_dot[sel])
+        if p.wall_law == "liner":
+            out[sel] = p.liner_stress * p.liner_area * rate if mode.crushing else 0.0
+        else:
+            out[sel] = wall_damping(rec, mode.strike) * np.maximum(d, 0.0) * rate**2
+    return out
 
 
 def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
@@ -96,8 +103,7 @@ def dissipation_rates(result: DropResult) -> dict[str, np.ndarray]:
             c, geo = p.clearance, r.Z < p.L0
             e, e_dot = np.where(geo, p.L0 - r.Z, 0.0), np.where(geo, -r.Zdot, 0.0)
             db, db_dot, dt, dt_dot = e - c - r.z, e_dot - r.zdot, r.z - c, r.zdot
-            out["wall_damping"] = _wall_damping(r) * (
-                np.where(db > 0.0, db * db_dot**2, 0.0) + np.where(dt > 0.0, dt * dt_dot**2, 0.0))
+            out["wall_damping"] = _wall_power(r, (db, db_dot, dt, dt_dot))
         released = (r.phase == 0) & (r.Z < p.L0)
         for i in np.flatnonzero(released):
             e_i = p.L0 - float(r.Z[i])

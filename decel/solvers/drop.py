@@ -112,6 +112,10 @@ class DropResult:
         payload strikes the wall; consistent variant only).
     phase : numpy.ndarray
         0 airborne (or off the ground), 1 or 2 shell phase while the ground pushes [-] (int).
+    segment : numpy.ndarray
+        The index in ``segments`` of the segment each sample belongs to [-] (int): at an
+        event's repeated time, the first sample ends the old segment, the second starts the
+        new one.
     energy : mapping of str to numpy.ndarray
         Named arrays [J] (see :mod:`decel.model.energy`, :func:`decel.model.energy.budget`).
     segments : tuple of Segment
@@ -154,6 +158,7 @@ class DropResult:
     ground_force: np.ndarray
     wall_force: np.ndarray
     phase: np.ndarray
+    segment: np.ndarray
     energy: MappingProxyType
     segments: tuple[Segment, ...]
     events: tuple[Event, ...]
@@ -287,18 +292,19 @@ def simulate(
     return _simulate(params, t_end, variant, rtol, atol_rel, max_step)
 
 
-def _result(p, variant, t, Y, Zdd, zdd, fc, gf, wf, ph, segments, events, peak_Z, peak_z,
-            sync_T, sync, nfev, nsteps) -> DropResult:
+def _result(p, variant, t, Y, Zdd, zdd, fc, gf, wf, ph, seg_of, segments, events, peak_Z,
+            peak_z, sync_T, sync, nfev, nsteps) -> DropResult:
     """The immutable :class:`DropResult`."""
     energy = budget(Y, p, variant)
     phase = np.asarray(ph).astype(int)
+    segment = np.asarray(seg_of).astype(int)
     acc = Zdd + zdd
-    for arr in (*energy.values(), Y, Zdd, zdd, fc, gf, wf, phase, t, acc):
+    for arr in (*energy.values(), Y, Zdd, zdd, fc, gf, wf, phase, segment, t, acc):
         arr.setflags(write=False)
     return DropResult(
         t=t, Z=Y[0], z=Y[2], Zdot=Y[1], zdot=Y[3], Zddot=Zdd, zddot=zdd,
         payload_acceleration=acc, contact_force=fc, ground_force=gf, wall_force=wf, phase=phase,
-        energy=MappingProxyType(energy), segments=segments, events=events,
+        segment=segment, energy=MappingProxyType(energy), segments=segments, events=events,
         peak_container_acceleration=float(peak_Z), peak_payload_acceleration=float(peak_z),
         synchronism=sync, synchronism_time=sync_T, params=p,
         variant=variant, status="success", nfev=int(nfev), nsteps=int(nsteps),
@@ -343,8 +349,8 @@ def _simulate(p: DropParams, t_end, variant, rtol, atol_rel, max_step) -> DropRe
     events = tuple(Event(float(ev_t[i]), EventKind(int(ev_kind[i])).label,
                          None if math.isnan(ev_speed[i]) else float(ev_speed[i]))
                    for i in range(n_e))
-    return _result(p, variant, ts, ys.T.copy(), Zdd, zdd, fc, gf, wf, ph, segments, events, peak_Z,
-                   peak_z, None if math.isnan(T) else float(T),
+    return _result(p, variant, ts, ys.T.copy(), Zdd, zdd, fc, gf, wf, ph, seg_of, segments,
+                   events, peak_Z, peak_z, None if math.isnan(T) else float(T),
                    None if math.isnan(S) else float(S), nfev, nsteps)
 
 
