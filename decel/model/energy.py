@@ -17,7 +17,8 @@ The shell energy is the potential of the force the model uses: ``(2/3) a e^(3/2)
 continuous at ``e_c`` (the shift is zero when a, b, c, e_c come from the same shell); for
 the ``"table"`` ground law it is the exact integral of the tabulated force.
 
-Each term is written once, compiled (:func:`energy_parts`, :func:`shell_energy_at`,
+Each term is written once, compiled (:func:`energy_parts`,
+:func:`decel.model.laws.ground_energy`,
 :func:`release_losses_into`, :func:`budget_closure`); the engine runs them on its samples and
 the array functions below (:func:`budget`, :func:`shell_energy`, :func:`wall_energy`,
 :func:`release_losses`) run the same functions over arrays.
@@ -39,7 +40,7 @@ from decel.model.layout import (
 from decel.model.params import DropParams
 
 __all__ = ["DISSIPATION_KEYS", "DISSIPATION_INDEX", "ENERGY_PARTS", "shell_energy",
-           "wall_energy", "release_losses", "budget", "shell_energy_at", "energy_parts",
+           "wall_energy", "release_losses", "budget", "energy_parts",
            "release_losses_into", "fill_release", "budget_closure"]
 
 #: the dissipation channels and the state entry that integrates each
@@ -64,26 +65,6 @@ _PB, _PT = int(State.P_bottom), int(State.P_top)
 
 
 # ----------------------------------------------------------------------------- compiled
-@jit()
-def shell_energy_at(par, e):
-    """Elastic energy of the ground contact [J] at deflection ``e`` [m] (>= 0): the
-    potential of :func:`decel.model.equations.elastic_at`.
-
-    Parameters
-    ----------
-    par : numpy.record
-        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
-    e : float
-        Deflection ``L0 - Z`` [m], >= 0.
-
-    Returns
-    -------
-    float
-        The elastic energy ``U(e)`` [J].
-    """
-    return ground_energy(par, e)
-
-
 @jit()
 def energy_parts(y, par, paper):
     """``(kinetic, gravity, springs, shell, wall)`` [J] at state ``y``
@@ -117,7 +98,7 @@ def energy_parts(y, par, paper):
     if par.payload:
         springs = spring_energy(par, z)
     e = max(par.L0 - Z, 0.0)
-    shell = shell_energy_at(par, e)
+    shell = ground_energy(par, e)
     wall = 0.0
     if not paper and par.payload:
         c = par.clearance
@@ -152,7 +133,7 @@ def release_losses_into(par, Z, released, segment, out):
     base, start, current = 0.0, 0.0, -1
     for i in range(Z.shape[0]):
         if released[i]:
-            U = shell_energy_at(par, max(par.L0 - Z[i], 0.0))
+            U = ground_energy(par, max(par.L0 - Z[i], 0.0))
             if segment[i] != current:
                 if current >= 0:  # straight from one off-the-ground segment into the next
                     base = out[i - 1]
@@ -245,7 +226,7 @@ def _shell_column(Z, pars, out):
     one = pars.shape[0] == 1
     for j in range(Z.shape[0]):
         par = pars[0] if one else pars[j]
-        out[j] = shell_energy_at(par, max(par.L0 - Z[j], 0.0))
+        out[j] = ground_energy(par, max(par.L0 - Z[j], 0.0))
 
 
 # ----------------------------------------------------------------------------- Python face

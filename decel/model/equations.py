@@ -56,8 +56,9 @@ stays below its limit). The driver (:mod:`decel.simulate`) switches modes at eve
 
 Written once
 ------------
-The functions ending in ``_at`` (:func:`forces_at`, :func:`rhs_into`, :func:`elastic_at`,
-:func:`penetration_at`, :func:`wall_at`) are the model: compiled with numba, they take the
+The functions ending in ``_at`` (:func:`forces_at`, :func:`rhs_into`,
+:func:`penetration_at`, :func:`wall_at`), with the contact laws of :mod:`decel.model.laws`
+(:func:`~decel.model.laws.ground_force` ...), are the model: compiled with numba, they take the
 state as a float array (:class:`~decel.model.layout.State`), the parameter record
 (:func:`~decel.model.layout.param_record`), the :class:`Mode` and ``paper`` (True for the
 paper variant), and they are what the drop engine runs. :func:`forces`, :func:`rhs`,
@@ -94,7 +95,7 @@ from decel.model.layout import (
 from decel.model.params import DropParams
 
 __all__ = ["Mode", "Forces", "VARIANTS", "N_STATE", "forces", "rhs", "contact_elastic",
-           "wall_penetration", "wall_force", "forces_at", "rhs_into", "elastic_at",
+           "wall_penetration", "wall_force", "forces_at", "rhs_into",
            "penetration_at", "wall_at", "table_force", "table_interval", "as_mode"]
 
 _PB, _PT = int(State.P_bottom), int(State.P_top)
@@ -141,30 +142,6 @@ class Forces(NamedTuple):
 
 
 # ----------------------------------------------------------------------------- compiled
-@jit()
-def elastic_at(par, e, phase):
-    """Elastic contact force [N] of the ground law at deflection ``e`` [m] (>= 0) in
-    ``phase``: the shell phase (1 or 2) of the ``"shell"`` law, the table's interval
-    (:func:`table_interval`) of the ``"table"`` law. Compiled core of
-    :func:`contact_elastic`.
-
-    Parameters
-    ----------
-    par : numpy.record
-        The drop's parameter record (:func:`decel.model.layout.param_record`) [SI].
-    e : float
-        Deflection ``L0 - Z`` [m], >= 0.
-    phase : int
-        Shell phase, 1 or 2, or the table's interval [-].
-
-    Returns
-    -------
-    float
-        Upward elastic force of the ground on the container [N].
-    """
-    return ground_force(par, e, phase)
-
-
 @jit()
 def penetration_at(y, par, contact):
     """``(d_bottom, d_bottom', d_top, d_top')`` [m, m/s]: compiled core of
@@ -268,7 +245,7 @@ def forces_at(y, par, mode, paper):
         e = par.L0 - Z
         if e < 0.0:
             e = 0.0
-        elastic = elastic_at(par, e, mode.phase)
+        elastic = ground_force(par, e, mode.phase)
         F_Z += elastic - par.A * Zd - par.B * sZ * Zd * Zd
         phi_Z = -par.Delta * sZ
     if not par.payload:
@@ -432,7 +409,7 @@ def contact_elastic(e: float, p: DropParams, phase: int) -> float:
     par = param_record(p)
     if par.ground_law == GROUND_TABLE:
         phase = table_interval(par, float(e))
-    return float(elastic_at(par, float(e), int(phase)))
+    return float(ground_force(par, float(e), int(phase)))
 
 
 def forces(y, p: DropParams, mode: Mode, variant: str) -> Forces:
