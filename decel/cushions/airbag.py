@@ -8,7 +8,9 @@ subsonic ``rho_i``-based (``m' = C_d A_v p sqrt(2 gamma / ((gamma - 1) R T) ((p_
 (p_a/p)^((gamma+1)/gamma)))``) or choked when ``p_a / p`` is below the critical ratio
 ``(2 / (gamma + 1))^(gamma / (gamma - 1))`` (``m' = C_d A_v p sqrt(gamma / (R T)) (2 / (gamma +
 1))^((gamma + 1) / (2 (gamma - 1)))``). The force on the payload is ``(p - p_a) A``. The
-integration stops when the payload stops (its largest compression) or the bag bottoms out.
+drop is integrated by :func:`decel.cushions.grounded.drop` (which also puts the bag in a
+container on water or soil); it ends when the payload stops (the vented bag's when its force
+peaks after that) or the bag bottoms out.
 """
 
 from __future__ import annotations
@@ -16,9 +18,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from types import MappingProxyType
-
-import numpy as np
-from scipy.integrate import solve_ivp
 
 from decel import _validate as v
 from decel.constants import G
@@ -102,7 +101,9 @@ def orifice_flow(p: float, rho: float, *, area: float, discharge: float,
 
 def airbag(mass: float, speed: float, bag: Airbag = Airbag(), *, g: float = G,
            gas=AIR) -> CushionResult:
-    """The payload stopped by the airbag ``bag`` (integrated by scipy's DOP853).
+    """The payload stopped by the airbag ``bag`` on a rigid ground (integrated by
+    :func:`decel.cushions.grounded.drop`, the one integration of every cushion, with scipy's
+    DOP853, every mode change an event).
 
     Parameters
     ----------
@@ -121,7 +122,8 @@ def airbag(mass: float, speed: float, bag: Airbag = Airbag(), *, g: float = G,
     -------
     CushionResult
         Peak force over weight (``inf`` if the bag bottoms out, compressed to 1 % of its
-        height), the largest compression [m], and whether it bottomed out.
+        height), the largest compression [m] (when the payload stops, or the vented bag's
+        force peaks after it), and whether it bottomed out.
 
     Examples
     --------
@@ -129,42 +131,8 @@ def airbag(mass: float, speed: float, bag: Airbag = Airbag(), *, g: float = G,
     >>> sealed.bottomed, round(sealed.stroke_used, 3) < 0.5
     (False, True)
     """
-    m = v.positive("mass", mass, "kg")
-    u = v.positive("speed", speed, "m/s")
-    gamma, R, pa, T = (float(gas[k]) for k in ("gamma", "R", "p_atm", "T"))
-    p0 = pa + bag.fill
-    V0 = bag.area * bag.height
-    rho0 = p0 / (R * T)
-    x_end = 0.99 * bag.height
+    from decel.cushions.grounded import drop  # imported here: grounded imports this module
 
-    def pressure(x, mg):
-        V = bag.area * (bag.height - x)
-        return p0 * ((mg / V) / rho0) ** gamma, mg / V
-
-    def rhs(t, y):
-        x, xd, mg = y
-        p, rho = pressure(x, mg)
-        force = (p - pa) * bag.area
-        out = orifice_flow(p, rho, area=bag.vent_area, discharge=bag.discharge, gamma=gamma,
-                           p_atm=pa)
-        return [xd, g - force / m, -out]
-
-    def stopped(t, y):
-        return y[1]
-
-    def bottom(t, y):
-        return x_end - y[0]
-
-    stopped.terminal, stopped.direction = True, -1.0
-    bottom.terminal, bottom.direction = True, -1.0
-    t_max = 50.0 * bag.height / u + 10.0
-    sol = solve_ivp(rhs, (0.0, t_max), [0.0, u, rho0 * V0], method="DOP853",
-                    events=(stopped, bottom), rtol=1e-10, atol=1e-12, dense_output=True,
-                    max_step=bag.height / u / 50.0)
-    x = sol.y[0]
-    forces = np.array([(pressure(xi, mi)[0] - pa) * bag.area
-                       for xi, mi in zip(sol.y[0], sol.y[2])])
-    bottomed = sol.t_events[1].size > 0
-    name = "vented airbag" if bag.vent_area > 0.0 else "sealed airbag"
-    peak = math.inf if bottomed else float(forces.max()) / (m * g)
-    return CushionResult(name, peak, float(x.max()), bottomed)
+    if not isinstance(bag, Airbag):
+        raise ValueError(f"bag: an Airbag; got {bag!r}")
+    return drop(bag, mass, speed, g=g, gas=gas).result
