@@ -52,19 +52,24 @@ def test_on_the_rigid_ground_every_cushion_is_its_closed_form():
     assert short.bottomed and short.stroke_used == pytest.approx(0.03, rel=1e-9)
 
 
-def test_the_vented_bag_against_an_integration_written_here():
+@pytest.mark.parametrize("opens", [0.0, 2.5e4])
+def test_the_vented_bag_against_an_integration_written_here(opens):
+    """Vents open from the start, or once the gauge pressure reaches ``opens`` [Pa]."""
     A, h, fill, vent, cd = 0.01, 0.1, 2e3, 2e-4, 0.6
     gamma, R, pa, T = 1.4, 287.05, 101_325.0, 288.15
     p0 = pa + fill
     rho0 = p0 / (R * T)
 
-    def rhs(t, y):
+    def pressure(x, mg):
+        return p0 * (mg / (A * (h - x)) / rho0) ** gamma
+
+    def rhs(t, y, is_open):
         x, xd, mg = y
-        vol = A * (h - x)
-        p = p0 * (mg / vol / rho0) ** gamma
-        rho = mg / vol
+        p, rho = pressure(x, mg), mg / (A * (h - x))
         r = pa / p
-        if r <= (2 / (gamma + 1)) ** (gamma / (gamma - 1)):
+        if not is_open:
+            q = 0.0
+        elif r <= (2 / (gamma + 1)) ** (gamma / (gamma - 1)):
             q = cd * vent * math.sqrt(gamma * p * rho) * (2 / (gamma + 1)) ** (
                 (gamma + 1) / (2 * (gamma - 1)))
         else:
@@ -72,17 +77,30 @@ def test_the_vented_bag_against_an_integration_written_here():
                                       * (r ** (2 / gamma) - r ** ((gamma + 1) / gamma)))
         return [xd, G - (p - pa) * A / M, -q]
 
-    def stop(t, y):
+    def stop(t, y, is_open):
         return y[1]
 
+    def burst(t, y, is_open):
+        return pressure(y[0], y[2]) - pa - opens
+
     stop.terminal, stop.direction = True, -1.0
-    sol = solve_ivp(rhs, (0.0, 1.0), [0.0, V, rho0 * A * h], method="DOP853", events=stop,
-                    rtol=1e-12, atol=1e-14, max_step=2e-6)
-    forces = [(p0 * (mg / (A * (h - x)) / rho0) ** gamma - pa) * A
-              for x, mg in zip(sol.y[0], sol.y[2])]
-    r = airbag(M, V, Airbag(area=A, height=h, fill=fill, vent_area=vent, discharge=cd))
+    burst.terminal, burst.direction = True, 1.0
+    y0, t0, is_open, xs, forces = [0.0, V, rho0 * A * h], 0.0, opens <= fill, [], []
+    while True:
+        sol = solve_ivp(rhs, (t0, 1.0), y0, method="DOP853", args=(is_open,),
+                        events=(stop,) if is_open else (stop, burst), rtol=1e-12,
+                        atol=1e-14, max_step=2e-6)
+        xs.extend(sol.y[0])
+        forces.extend((pressure(x, mg) - pa) * A for x, mg in zip(sol.y[0], sol.y[2]))
+        if sol.t_events[0].size:
+            break
+        t0, y0, is_open = sol.t_events[1][0], sol.y_events[1][0], True
+    r = airbag(M, V, Airbag(area=A, height=h, fill=fill, vent_area=vent, discharge=cd,
+                            vent_pressure=opens))
     assert r.peak_force_over_weight == pytest.approx(max(forces) / (M * G), rel=1e-6)
-    assert r.stroke_used == pytest.approx(sol.y[0].max(), rel=1e-6)
+    assert r.stroke_used == pytest.approx(max(xs), rel=1e-6)
+    sealed = airbag(M, V, Airbag(area=A, height=h, fill=fill))
+    assert r.peak_force_over_weight < sealed.peak_force_over_weight
 
 
 @pytest.mark.parametrize("name", ["water", "grass", "sand"])
@@ -124,6 +142,7 @@ def test_the_energy_budget_closes_on_every_ground(cushion, ground_name):
         assert e["spray"] == 0.0 and e["soil"] > 0.0 and 0.0 < r.crater <= r.sink
 
 
+@pytest.mark.slow
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(kind=st.sampled_from(sorted(CUSHIONS)), speed=st.floats(2.0, 9.0),
        mass=st.floats(0.2, 2.0), strength=st.floats(5e3, 2e5),

@@ -188,7 +188,7 @@ def test_footprints_follow_the_sized_hardware():
     r = math.sqrt(bag.area / math.pi)
     assert fp["sealed airbag"].mass == pytest.approx(
         fpm.FABRIC_AREAL_DENSITY * (2 * bag.area + 2 * math.pi * r * bag.height))
-    k, S = c.hardware["linear spring"], c.stroke
+    k, S = c.hardware["linear spring"].stiffness, c.stroke
     u = fpm.SPRING_SHEAR_STRESS**2 / (4 * fpm.STEEL_SHEAR_MODULUS)
     assert fp["linear spring"].mass == pytest.approx(fpm.STEEL_DENSITY * 0.5 * k * S * S / u)
     shell = fp["nonlinear decelerator"]

@@ -15,7 +15,9 @@ of the rest of the book, free fall -1), the stroke used and whether it bottoms o
 - :mod:`decel.cushions.decelerator`: the book's decelerator, its admissible model;
 - :mod:`decel.cushions.compare`: all of them sized to one design point and dropped over a
   range of speeds;
-- :mod:`decel.cushions.footprint`: the mass and volume of each one's hardware.
+- :mod:`decel.cushions.footprint`: the mass and volume of each one's hardware;
+- :mod:`decel.cushions.grounded`: each cushion in the decelerator's container on a ground
+  (rigid, water, soil), with :func:`ground_sensitivity` for a whole comparison.
 
 Examples
 --------
@@ -27,11 +29,13 @@ Examples
 from decel.cushions.airbag import AIR, Airbag, airbag
 from decel.cushions.base import CushionResult, stroke_efficiency
 from decel.cushions.bounds import ideal, linear_spring, power_spring
-from decel.cushions.compare import Comparison, compare
+from decel.cushions.compare import Comparison, GroundSensitivity, compare, ground_sensitivity
 from decel.cushions.decelerator import decelerator
 from decel.cushions.footprint import Footprint, footprints
+from decel.cushions.grounded import ConstantForce, GroundedDrop, Spring, drop
 from decel.cushions.pad import Pad, pad
 
 __all__ = ["CushionResult", "stroke_efficiency", "ideal", "linear_spring", "power_spring",
            "Pad", "pad", "Airbag", "airbag", "AIR", "decelerator", "compare", "Comparison",
-           "Footprint", "footprints"]
+           "Footprint", "footprints", "ConstantForce", "Spring", "drop", "GroundedDrop",
+           "ground_sensitivity", "GroundSensitivity"]

@@ -45,6 +45,9 @@ class Airbag:
         Vent area [m^2], >= 0; default 0 (sealed).
     discharge : float
         Discharge coefficient of the vents [-], in (0, 1]; default 0.6.
+    vent_pressure : float
+        Gauge pressure at which the vents open [Pa], >= 0 (a blow-out patch or a pressure
+        relief valve); they stay open from then on; default 0 (open from the start).
     """
 
     area: float = 0.5
@@ -52,6 +55,7 @@ class Airbag:
     fill: float = 3.0e3
     vent_area: float = 0.0
     discharge: float = 0.6
+    vent_pressure: float = 0.0
 
     def __post_init__(self) -> None:
         v.positive("area", self.area, "m^2")
@@ -59,6 +63,7 @@ class Airbag:
         v.nonnegative("fill", self.fill, "Pa")
         v.nonnegative("vent_area", self.vent_area, "m^2")
         v.in_range("discharge", self.discharge, 1e-6, 1.0, "-")
+        v.nonnegative("vent_pressure", self.vent_pressure, "Pa")
 
 
 def orifice_flow(p: float, rho: float, *, area: float, discharge: float,

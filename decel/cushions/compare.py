@@ -31,15 +31,18 @@ import numpy as np
 from scipy.optimize import brentq
 
 from decel import _validate as v
+from decel.analysis.ground import on_ground
 from decel.constants import G
 from decel.cushions.airbag import Airbag, airbag
 from decel.cushions.base import CushionResult
 from decel.cushions.bounds import linear_spring
 from decel.cushions.decelerator import decelerator
+from decel.cushions.grounded import ConstantForce, Spring, drop
 from decel.cushions.pad import Pad, pad
 from decel.model.params import DropParams
 
-__all__ = ["Comparison", "compare", "PAD_STRESS", "BAG_FILL", "VENT_SHARE", "BAG_USE"]
+__all__ = ["Comparison", "compare", "GroundSensitivity", "ground_sensitivity", "PAD_STRESS",
+           "BAG_FILL", "VENT_SHARE", "BAG_USE"]
 
 PAD_STRESS = 1.0e5  # the pad's crush stress [Pa] (low-density foam or paper honeycomb)
 PAD_STIFFNESS = 1.0e7  # its elastic stiffness [N/m]
@@ -70,10 +73,12 @@ class Comparison:
     sizing : mapping of str to str
         Cushion -> its sized parameters, in words.
     hardware : mapping of str to object
-        Cushion -> what was sized: the force [N] of the ideal, the spring's stiffness
-        [N/m], the :class:`~decel.cushions.pad.Pad`, the two
-        :class:`~decel.cushions.airbag.Airbag`, the decelerator's ``DropParams``
-        (what :func:`decel.cushions.footprint.footprints` weighs).
+        Cushion -> what was sized: the ideal's
+        :class:`~decel.cushions.grounded.ConstantForce`, the
+        :class:`~decel.cushions.grounded.Spring`, the :class:`~decel.cushions.pad.Pad`, the
+        two :class:`~decel.cushions.airbag.Airbag`, the decelerator's ``DropParams`` (what
+        :func:`decel.cushions.footprint.footprints` weighs and
+        :func:`ground_sensitivity` drops).
     """
 
     speeds: np.ndarray
@@ -172,9 +177,90 @@ def compare(mass: float, speeds: Sequence[float], *, design_speed: float,
                                   f" alpha = {device.alpha:.3g} N s/m"),
     }
     bound = 1.0 + us * us / (2.0 * g * S)
-    hardware = {"ideal constant force": force, "linear spring": k, "crushable pad": pad_spec,
+    hardware = {"ideal constant force": ConstantForce(force=force, stroke=S),
+                "linear spring": Spring(stiffness=k, stroke=S), "crushable pad": pad_spec,
                 "sealed airbag": sealed, "vented airbag": vented,
                 "nonlinear decelerator": device}
     return Comparison(speeds=us, stroke=S, design_speed=vd, mass=m, bound=bound,
                       results=MappingProxyType(results), sizing=MappingProxyType(sizing),
                       hardware=MappingProxyType(hardware))
+
+
+@dataclass(frozen=True)
+class GroundSensitivity:
+    """The sized cushions of a :class:`Comparison` dropped on several grounds at one speed
+    (:func:`ground_sensitivity`).
+
+    Attributes
+    ----------
+    speed : float
+        The touchdown speed [m/s].
+    grounds : tuple of str
+        The grounds' names, in order [-].
+    results : mapping of str to tuple of CushionResult
+        Cushion -> its result on each ground.
+    sinks : mapping of str to tuple of float
+        Cushion -> the container's largest penetration on each ground [m] (0 on the rigid
+        ground), for the cushions dropped in the container (the decelerator's own motion
+        is its drop's, :func:`decel.simulate`).
+    """
+
+    speed: float
+    grounds: tuple
+    results: MappingProxyType
+    sinks: MappingProxyType
+
+    def peaks(self, name: str) -> np.ndarray:
+        """Peak force over weight of cushion ``name`` on each ground [-] (``inf``: it
+        bottoms out)."""
+        return np.array([r.peak_force_over_weight for r in self.results[name]])
+
+
+def ground_sensitivity(c: Comparison, grounds, *, speed: float | None = None
+                       ) -> GroundSensitivity:
+    """Drop every sized cushion of ``c`` on each of ``grounds`` at ``speed``, each in the
+    decelerator's container (its mass and hull; :func:`decel.cushions.grounded.drop`).
+
+    Parameters
+    ----------
+    c : Comparison
+        The sized cushions (:func:`compare`).
+    grounds : mapping of str to (WaterGround, SoilGround or None)
+        Name -> ground; None is the rigid ground for the other cushions and the
+        decelerator's own fitted contact (concrete) for the decelerator.
+    speed : float or None, optional
+        Touchdown speed [m/s], > 0; None (default): the design speed.
+
+    Returns
+    -------
+    GroundSensitivity
+        Each cushion's result and its container's sink on each ground.
+
+    Examples
+    --------
+    >>> import decel
+    >>> from decel.analysis.ground import physical_ground
+    >>> dev = decel.presets["concrete-2m"].replace(payload_height=0.05, k=15000.0)
+    >>> c = compare(dev.m, [6.0], design_speed=6.0, device=dev)
+    >>> s = ground_sensitivity(c, {"concrete": None, "sand": physical_ground("sand")})
+    >>> s.grounds, len(s.peaks("crushable pad"))
+    (('concrete', 'sand'), 2)
+    """
+    if not isinstance(c, Comparison):
+        raise ValueError(f"c = {type(c).__name__} object: must be a decel.cushions.Comparison")
+    u = c.design_speed if speed is None else v.positive("speed", speed, "m/s")
+    names = tuple(grounds)
+    if not names:
+        raise ValueError("grounds: no ground given")
+    device = c.hardware["nonlinear decelerator"]
+    results, sinks = {}, {}
+    for name, hw in c.hardware.items():
+        if isinstance(hw, DropParams):
+            results[name] = tuple(decelerator(hw if g is None else on_ground(hw, g), u)
+                                  for g in grounds.values())
+            continue
+        runs = [drop(hw, c.mass, u, container=device, ground=g) for g in grounds.values()]
+        results[name] = tuple(d.result for d in runs)
+        sinks[name] = tuple(d.sink for d in runs)
+    return GroundSensitivity(speed=u, grounds=names, results=MappingProxyType(results),
+                             sinks=MappingProxyType(sinks))

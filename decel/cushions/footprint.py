@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 from decel.cushions.airbag import Airbag
 from decel.cushions.compare import Comparison
+from decel.cushions.grounded import Spring
 from decel.cushions.pad import Pad
 from decel.model.params import DropParams
 
@@ -96,7 +97,6 @@ def footprints(comparison: Comparison) -> dict[str, Footprint]:
         raise ValueError(f"comparison = {type(comparison).__name__} object: must be a "
                          "decel.cushions.Comparison")
     out = {}
-    S = comparison.stroke
     for name, hw in comparison.hardware.items():
         if isinstance(hw, Pad):
             vol = hw.area * hw.thickness
@@ -114,8 +114,8 @@ def footprints(comparison: Comparison) -> dict[str, Footprint]:
                                   4.0 / 3.0 * math.pi * R**3, "reusable",
                                   f"the shell, R = {R:g} m, h = {1e3 * h:.3g} mm of acrylic "
                                   "(springs not counted); the sphere holds the payload")
-        elif name == "linear spring":
-            energy = 0.5 * float(hw) * S * S
+        elif isinstance(hw, Spring):
+            energy = 0.5 * hw.stiffness * hw.stroke ** 2
             per_volume = SPRING_SHEAR_STRESS**2 / (4.0 * STEEL_SHEAR_MODULUS)
             out[name] = Footprint(name, STEEL_DENSITY * energy / per_volume, None, "reusable",
                                   f"steel wire at {SPRING_SHEAR_STRESS / 1e6:.0f} MPa torsion")

@@ -32,15 +32,17 @@ one-body models:
   its usable share of the thickness;
 - :class:`Spring`: ``F = k d`` for ``d > 0``, bottoming at its stroke;
 - :class:`~decel.cushions.airbag.Airbag`: adiabatic gas in ``A (h - d)``, vented through the
-  orifice law; its fabric holds it at its height with the stiffness :data:`FABRIC_STIFFNESS`
-  (a taut bag pulls), bottoming at 99 % of its height.
+  orifice law once its gauge pressure has reached ``vent_pressure`` (a blow-out patch; 0:
+  open from the start); its fabric holds it at its height with the stiffness
+  :data:`FABRIC_STIFFNESS` (a taut bag pulls), bottoming at 99 % of its height.
 
 The run ends with the impact: once the payload has stopped, at the first time the cushion's
 force stops growing (for a spring or a sealed bag, the end of the first compression; a
 vented bag leaks at its fill pressure and would settle for as long as it has gas), where
 every cushion's largest force is, as in the one-body models; or when the cushion bottoms
 out. Every mode change (the crush's onset
-and end, the soil's yield, stop and compaction, the hull's full wetting) is an event of the
+and end, the vents' opening, the soil's yield, stop and compaction, the hull's full
+wetting) is an event of the
 integration, so the piecewise laws are integrated exactly. An energy budget (kinetic,
 gravity, the cushion's and the ground's stored energy, and each loss: the crush or the
 vented gas, the soil, the spray, the drag) closes to the integration's tolerance.
@@ -191,13 +193,13 @@ class _Law:
     def initial(self) -> float:
         return 0.0
 
-    def force(self, d, s, crushing):
+    def force(self, d, s, mode):
         raise NotImplementedError
 
-    def rate(self, d, d_dot, s, crushing):
+    def rate(self, d, d_dot, s, mode):
         return 0.0
 
-    def force_rate(self, d, d_dot, s, crushing):
+    def force_rate(self, d, d_dot, s, mode):
         """``dF/dt`` [N/s] at compression ``d`` [m] and its rate ``d_dot`` [m/s]."""
         raise NotImplementedError
 
@@ -210,10 +212,10 @@ class _SpringLaw(_Law):
         super().__init__("linear spring", stroke)
         self.k = k
 
-    def force(self, d, s, crushing):
+    def force(self, d, s, mode):
         return self.k * d if d > 0.0 else 0.0
 
-    def force_rate(self, d, d_dot, s, crushing):
+    def force_rate(self, d, d_dot, s, mode):
         return self.k * d_dot if d > 0.0 else 0.0
 
     def stored(self, d, s):
@@ -229,17 +231,17 @@ class _CrushLaw(_Law):
         super().__init__(name, limit)
         self.F0, self.k, self.crush_limit = plateau, k, crush_limit
 
-    def force(self, d, s, crushing):
-        if crushing:
+    def force(self, d, s, mode):
+        if mode.crushing:
             return self.F0
         r = d - s
         return self.k * r if r > 0.0 else 0.0
 
-    def rate(self, d, d_dot, s, crushing):
-        return d_dot if crushing else 0.0
+    def rate(self, d, d_dot, s, mode):
+        return d_dot if mode.crushing else 0.0
 
-    def force_rate(self, d, d_dot, s, crushing):
-        return 0.0 if crushing or d <= s else self.k * d_dot
+    def force_rate(self, d, d_dot, s, mode):
+        return 0.0 if mode.crushing or d <= s else self.k * d_dot
 
     def stored(self, d, s):
         r = d - s
@@ -267,7 +269,11 @@ class _GasLaw(_Law):
         rho = max(s, 0.0) / V  # a trial step may overshoot the gas left
         return self.p0 * (rho / self.rho0) ** self.gamma, rho, V
 
-    def force(self, d, s, crushing):
+    def gauge(self, d, s):
+        """The bag's gauge pressure [Pa]."""
+        return self._state(d, s)[0] - self.pa
+
+    def force(self, d, s, mode):
         p = self._state(d, s)[0]
         f = (p - self.pa) * self.bag.area
         return f + FABRIC_STIFFNESS * d if d < 0.0 else f  # a taut bag's fabric pulls
@@ -279,12 +285,12 @@ class _GasLaw(_Law):
                            gamma=self.gamma, p_atm=self.pa)
         return out, out * self.gamma / (self.gamma - 1.0) * p / rho
 
-    def rate(self, d, d_dot, s, crushing):
-        return -self.outflow(d, s)[0] if self.vents else 0.0
+    def rate(self, d, d_dot, s, mode):
+        return -self.outflow(d, s)[0] if self.vents and mode.vent_open else 0.0
 
-    def force_rate(self, d, d_dot, s, crushing):
+    def force_rate(self, d, d_dot, s, mode):
         p, _, V = self._state(d, s)
-        dp = self.gamma * p * (self.rate(d, d_dot, s, crushing) / max(s, 1e-300)
+        dp = self.gamma * p * (self.rate(d, d_dot, s, mode) / max(s, 1e-300)
                                + self.bag.area * d_dot / V)
         return dp * self.bag.area + (FABRIC_STIFFNESS * d_dot if d < 0.0 else 0.0)
 
@@ -317,6 +323,7 @@ class _Mode:
     locked: bool = False  # the soil is compacted
     wet: int = 1  # the water law's phase: 1 wetting, 2 fully wetted
     stopped: bool = False  # the payload has stopped (the last stage)
+    vent_open: bool = True  # a vented bag's vents are open
 
 
 class _Model:
@@ -351,13 +358,13 @@ class _Model:
     def rhs(self, t, y, mode):
         law, m, g = self.law, self.m, self.g
         d, d_dot = y[_X] - y[_E], y[_XD] - y[_ED]
-        F = law.force(d, y[_S], mode.crushing)
+        F = law.force(d, y[_S], mode)
         out = np.zeros(_N)
         out[_X], out[_XD] = y[_XD], g - F / m
-        out[_S] = law.rate(d, d_dot, y[_S], mode.crushing)
+        out[_S] = law.rate(d, d_dot, y[_S], mode)
         if mode.crushing:
             out[_D_CUSH] = F * d_dot
-        elif law.vents:
+        elif law.vents and mode.vent_open:
             out[_D_CUSH] = law.outflow(d, y[_S])[1]
         if self.kind == "rigid":
             return out
@@ -395,9 +402,12 @@ class _Model:
                            "crush"))
         if mode.stopped:  # the force's first maximum after the payload stopped
             ev.append((lambda t, y: law.force_rate(y[_X] - y[_E], y[_XD] - y[_ED], y[_S],
-                                                   mode.crushing), -1.0, "done"))
+                                                   mode), -1.0, "done"))
         else:
             ev.append((lambda t, y: y[_XD], -1.0, "stop"))
+        if law.vents and not mode.vent_open:
+            ev.append((lambda t, y: law.gauge(y[_X] - y[_E], y[_S]) - law.bag.vent_pressure,
+                       1.0, "vent"))
         if self.kind == "water":
             if mode.wet == 1:
                 ev.append((lambda t, y: y[_E] - q["wet_full"], 1.0, "wet"))
@@ -421,9 +431,9 @@ def _largest(law, mode, sol) -> float:
 
     def force(t):
         y = sol.sol(t)
-        return law.force(y[_X] - y[_E], y[_S], mode.crushing)
+        return law.force(y[_X] - y[_E], y[_S], mode)
 
-    forces = np.array([law.force(a - b, s, mode.crushing)
+    forces = np.array([law.force(a - b, s, mode)
                        for a, b, s in zip(sol.y[_X], sol.y[_E], sol.y[_S])])
     i = int(np.argmax(forces))
     lo, hi = sol.t[max(i - 1, 0)], sol.t[min(i + 1, sol.t.size - 1)]
@@ -493,13 +503,14 @@ def drop(cushion, mass: float, speed: float, *, container: DropParams | None = N
     law = _law(cushion, gas)
     par = param_record(container if ground is None else on_ground(container, ground))
     model = _Model(law, m, float(container.M), par, kind, g)
-    mode = _Mode(yielding=kind == "soil")  # fresh soil yields at once (A(0) = 0)
+    mode = _Mode(yielding=kind == "soil",  # fresh soil yields at once (A(0) = 0)
+                 vent_open=not law.vents or law.bag.vent_pressure <= law.bag.fill)
     y = np.zeros(_N)
     y[_XD] = u
     y[_ED] = 0.0 if kind == "rigid" else u
     y[_S] = law.initial()
     E0 = 0.5 * m * u * u + (0.0 if kind == "rigid" else 0.5 * container.M * u * u)
-    t, peak, bottomed, largest = 0.0, law.force(0.0, y[_S], False), False, 0.0
+    t, peak, bottomed, largest = 0.0, law.force(0.0, y[_S], mode), False, 0.0
     sink = 0.0
     scale = max(u, 1.0) * 1e-12
     while True:
@@ -533,7 +544,7 @@ def drop(cushion, mass: float, speed: float, *, container: DropParams | None = N
                                   "is buried a diameter deep")
                                + " before the cushion's compression ended")
         if name == "done" or (name == "stop" and not mode.crushing and law.force_rate(
-                y[_X] - y[_E], y[_XD] - y[_ED], y[_S], False) <= 0.0):
+                y[_X] - y[_E], y[_XD] - y[_ED], y[_S], mode) <= 0.0):
             break
         if name == "stop":
             mode.stopped = True
@@ -554,6 +565,8 @@ def drop(cushion, mass: float, speed: float, *, container: DropParams | None = N
             mode.yielding, mode.locked = False, True
         elif name == "wet":
             mode.wet = 2
+        elif name == "vent":
+            mode.vent_open = True
     d = y[_X] - y[_E]
     force, m_a = model.ground(y, mode)[:2] if kind != "rigid" else (0.0, 0.0)
     energy = {
