@@ -197,3 +197,56 @@ def test_bad_input_is_refused_by_name():
         Spring(stiffness=0.0, stroke=0.1)
     with pytest.raises(ValueError, match=r"force \[N\]"):
         ConstantForce(force=-1.0, stroke=0.1)
+
+
+def test_the_stroke_needed_inverts_the_closed_forms():
+    from decel.cushions import ideal, power_spring
+    from decel.cushions.cases import stroke_needed
+
+    for n, peak in ((0.0, ideal), (1.0, None), (1.5, None)):
+        S = stroke_needed(7.62, 11.0, exponent=n)
+        r = peak(M, 7.62, S) if peak else power_spring(M, 7.62, S, exponent=n)
+        assert r.peak_force_over_weight == pytest.approx(11.0, rel=1e-12)
+    assert stroke_needed(7.62, 2.0, exponent=1.0) == math.inf
+    with pytest.raises(ValueError, match=r"g_limit \[-\]"):
+        stroke_needed(7.62, 0.0)
+
+
+def test_the_operating_cases_carry_their_sources_and_units():
+    from decel.cushions.cases import FOOT, OPERATING_CASES, OperatingCase
+
+    for case in OPERATING_CASES.values():
+        assert case.source and case.checked  # where from, and what was read
+        assert case.convention in ("force over weight", "kinematic", "not stated")
+        assert 1.0 < case.speed < 10.0
+    assert OPERATING_CASES["capsule on land"].speed == pytest.approx(7.62, abs=5e-3)
+    assert OPERATING_CASES["heavy-drop vehicle"].speed == pytest.approx(28.5 * FOOT)
+    with pytest.raises(ValueError, match=r"speeds \[m/s\]"):
+        OperatingCase(name="x", speeds=(5.0, 4.0), mass=None, g_limit=None, stroke=None,
+                      convention="not stated", source="s", checked="c")
+
+
+def test_ground_sensitivity_and_the_design_tool_drop_every_cushion_on_the_grounds():
+    from decel.cushions import compare, ground_sensitivity
+    from decel.design import choose_cushion
+
+    dev = BOX.replace(payload_height=0.05, k=15000.0)
+    c = compare(dev.m, [6.0], design_speed=6.0, device=dev)
+    grounds = {"concrete": None, "sand": physical_ground("sand"),
+               "water": physical_ground("water")}
+    s = ground_sensitivity(c, grounds)
+    assert s.grounds == ("concrete", "sand", "water")
+    for name in c.results:
+        if name != "nonlinear decelerator":  # on concrete: the one-body model
+            assert s.peaks(name)[0] == pytest.approx(c.peaks(name)[0], rel=1e-9)
+            assert s.sinks[name][0] == 0.0 and min(s.sinks[name][1:]) > 0.0
+    pad_peaks = s.peaks("crushable pad")  # the plateau does not depend on the ground
+    assert np.all(np.abs(pad_peaks / pad_peaks[0] - 1.0) < 1e-9)
+    sand = drop(c.hardware["linear spring"], dev.m, 6.0, container=dev,
+                ground=grounds["sand"]).result
+    assert s.peaks("linear spring")[1] == sand.peak_force_over_weight
+    picks = choose_cushion(dev.m, [1.8], stroke=c.stroke, g_limit=500.0, device=dev,
+                           grounds=(None, grounds["sand"]))
+    spring = next(p for p in picks if p.name == "linear spring")
+    assert spring.peak == pytest.approx(max(c.peaks("linear spring")[0],
+                                            sand.peak_force_over_weight))

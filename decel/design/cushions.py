@@ -4,7 +4,9 @@ against a g limit with its margin and its distance to the bound.
 For a payload of mass ``m``, drop heights, a stroke ``S`` and a g limit (force over weight),
 each cushion of :mod:`decel.cushions` is sized to the highest drop with the stroke
 (:func:`decel.cushions.compare`'s sizing) and dropped from every height of the envelope; the
-decelerator is the given design, dropped on each of its grounds. A cushion **meets** the limit
+decelerator is the given design, dropped on each of its grounds, and the other cushions
+also in its container on those of its grounds that have physics (water, soil; through
+:func:`decel.cushions.drop`). A cushion **meets** the limit
 when it never bottoms out and its largest peak stays under the limit; its **margin** is
 ``1 - peak / limit``; its **efficiency** ``(G_min - 1) / (G - 1)`` at the highest drop.
 """
@@ -17,8 +19,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from decel import _validate as v
-from decel.analysis.ground import Ground, on_ground
-from decel.cushions import compare, decelerator
+from decel.analysis.ground import Ground, SoilGround, WaterGround, on_ground
+from decel.cushions import compare, decelerator, drop
 from decel.model.params import DropParams, impact_speed
 
 __all__ = ["CushionChoice", "choose_cushion"]
@@ -60,7 +62,8 @@ class CushionChoice:
 
 
 def choose_cushion(mass: float, heights: Sequence[float], *, stroke: float, g_limit: float,
-                   device: DropParams, grounds: Sequence[Ground | None] = (None,)
+                   device: DropParams,
+                   grounds: Sequence[Ground | WaterGround | SoilGround | None] = (None,)
                    ) -> tuple[CushionChoice, ...]:
     """Every cushion type sized to the envelope's highest drop, best margin first.
 
@@ -76,9 +79,12 @@ def choose_cushion(mass: float, heights: Sequence[float], *, stroke: float, g_li
         Largest allowed peak, force over weight [-], > 1.
     device : DropParams
         The decelerator to compare (a design, e.g. ``decel.design.optimize(...).params``).
-    grounds : sequence of Ground or None, optional
-        The decelerator's grounds (None: its own contact); the other cushions stand between
-        payload and ground and are taken on a rigid one.
+    grounds : sequence of Ground, WaterGround, SoilGround or None, optional
+        The grounds (None: the decelerator's own contact, a rigid ground for the others).
+        The decelerator is dropped on every one; the other cushions on the rigid ground
+        and, in the decelerator's container (:func:`decel.cushions.drop`), on the grounds
+        with physics (water, soil); a scaled or tabulated ground acts on the decelerator's
+        shell only.
 
     Returns
     -------
@@ -107,17 +113,21 @@ def choose_cushion(mass: float, heights: Sequence[float], *, stroke: float, g_li
     top = max(speeds)
     c = compare(m, speeds, design_speed=top, device=device, stroke=S)
     out = []
+    physical = [g for g in grounds if isinstance(g, (WaterGround, SoilGround))]
     for name, results in c.results.items():
         if name == "ideal constant force":  # the bound, not a cushion one can build
             continue
-        peaks = c.peaks(name)
-        where = [h for h, r in zip(hs, (results[list(c.speeds).index(u)] for u in speeds))
-                 if r.bottomed]
+        hw = c.hardware[name]
         if name == "nonlinear decelerator":
             runs = [(h, decelerator(device if g is None else on_ground(device, g), u))
                     for h, u in zip(hs, speeds) for g in grounds]
-            peaks = np.array([r.peak_force_over_weight for _, r in runs])
-            where = [h for h, r in runs if r.bottomed]
+        else:  # on the rigid ground (its one-body model), then in the container on the
+            # grounds with physics
+            runs = [(h, results[list(c.speeds).index(u)]) for h, u in zip(hs, speeds)]
+            runs += [(h, drop(hw, m, u, container=device, ground=g).result)
+                     for h, u in zip(hs, speeds) for g in physical]
+        peaks = np.array([r.peak_force_over_weight for _, r in runs])
+        where = [h for h, r in runs if r.bottomed]
         bottomed = bool(where)
         peak = float(np.max(peaks))
         eff = c.efficiency(name)
