@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
-__all__ = ["positive", "nonnegative", "finite", "choice", "in_range"]
+__all__ = ["positive", "positive_or_inf", "nonnegative", "finite", "choice", "in_range"]
 
 
 def _describe(name: str, unit: str, value: object) -> str:
@@ -73,6 +73,46 @@ def positive(name: str, value: float, unit: str = "") -> float:
     x = finite(name, value, unit)
     if x <= 0.0:
         raise ValueError(f"{_describe(name, unit, value)}: must be > 0")
+    return x
+
+
+def positive_or_inf(name: str, value: float, unit: str = "", none: str = "none") -> float:
+    """Return ``value`` as float, or raise ValueError unless it is > 0 or ``inf`` (a limit
+    that may be absent).
+
+    Parameters
+    ----------
+    name : str
+        Argument name used in the error message.
+    value : float
+        The value to check, in the unit ``unit``; anything ``float()`` accepts.
+    unit : str, optional
+        Unit of ``value``, printed in brackets in the error message (``""``: none).
+    none : str, optional
+        What ``inf`` means, said in the error message.
+
+    Returns
+    -------
+    float
+        ``float(value)``, in the unit ``unit`` (``inf`` allowed).
+
+    Raises
+    ------
+    ValueError
+        If ``value`` is not a real number, is NaN, or is <= 0.
+
+    Examples
+    --------
+    >>> positive_or_inf("e_c", float("inf"), "m")
+    inf
+    """
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{_describe(name, unit, value)}: must be a real number > 0 (or inf "
+                         f"for {none})") from None
+    if math.isnan(x) or x <= 0.0:
+        raise ValueError(f"{_describe(name, unit, value)}: must be > 0 (or inf for {none})")
     return x
 
 

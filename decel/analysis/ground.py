@@ -272,9 +272,7 @@ class SoilGround:
         v.positive("stiffness", self.stiffness, "N/m")
         v.positive("density", self.density, "kg/m^3")
         v.nonnegative("drag", self.drag, "-")
-        lock = float(self.lock)
-        if math.isnan(lock) or lock <= 0.0:
-            raise ValueError(f"lock [m] = {self.lock!r}: must be > 0 (or inf for none)")
+        v.positive_or_inf("lock", self.lock, "m", "no compaction limit")
 
 
 @dataclass(frozen=True, kw_only=True)

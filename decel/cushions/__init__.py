@@ -26,13 +26,13 @@ Examples
 11.87
 """
 
-from decel.cushions.airbag import AIR, Airbag, airbag
+from decel.cushions.airbag import AIR, Airbag
 from decel.cushions.base import CushionResult, stroke_efficiency
 from decel.cushions.bounds import ideal, linear_spring, power_spring
 from decel.cushions.compare import Comparison, GroundSensitivity, compare, ground_sensitivity
 from decel.cushions.decelerator import decelerator
 from decel.cushions.footprint import Footprint, footprints
-from decel.cushions.grounded import ConstantForce, GroundedDrop, Spring, drop
+from decel.cushions.grounded import ConstantForce, GroundedDrop, Spring, airbag, drop
 from decel.cushions.pad import Pad, pad
 
 __all__ = ["CushionResult", "stroke_efficiency", "ideal", "linear_spring", "power_spring",

@@ -7,10 +7,9 @@ of area ``A_v`` [m^2] (discharge coefficient ``C_d``) it leaves at the orifice's
 subsonic ``rho_i``-based (``m' = C_d A_v p sqrt(2 gamma / ((gamma - 1) R T) ((p_a/p)^(2/gamma) -
 (p_a/p)^((gamma+1)/gamma)))``) or choked when ``p_a / p`` is below the critical ratio
 ``(2 / (gamma + 1))^(gamma / (gamma - 1))`` (``m' = C_d A_v p sqrt(gamma / (R T)) (2 / (gamma +
-1))^((gamma + 1) / (2 (gamma - 1)))``). The force on the payload is ``(p - p_a) A``. The
-drop is integrated by :func:`decel.cushions.grounded.drop` (which also puts the bag in a
-container on water or soil); it ends when the payload stops (the vented bag's when its force
-peaks after that) or the bag bottoms out.
+1))^((gamma + 1) / (2 (gamma - 1)))``). The force on the payload is ``(p - p_a) A``. A
+payload on a bag is dropped by :func:`decel.cushions.grounded.airbag` (on a rigid ground) and
+:func:`decel.cushions.grounded.drop` (in a container on water or soil).
 """
 
 from __future__ import annotations
@@ -20,10 +19,8 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from decel import _validate as v
-from decel.constants import G
-from decel.cushions.base import CushionResult
 
-__all__ = ["Airbag", "airbag", "AIR", "orifice_flow"]
+__all__ = ["Airbag", "AIR", "orifice_flow"]
 
 #: air: ratio of specific heats [-], gas constant [J/(kg K)], atmosphere [Pa], temperature [K]
 AIR = MappingProxyType({"gamma": 1.4, "R": 287.05, "p_atm": 101_325.0, "T": 288.15})
@@ -102,42 +99,3 @@ def orifice_flow(p: float, rho: float, *, area: float, discharge: float,
             (gamma + 1.0) / (2.0 * (gamma - 1.0)))
     return discharge * area * math.sqrt(2.0 * gamma / (gamma - 1.0) * p * rho
                                         * (r ** (2.0 / gamma) - r ** ((gamma + 1.0) / gamma)))
-
-
-def airbag(mass: float, speed: float, bag: Airbag = Airbag(), *, g: float = G,
-           gas=AIR) -> CushionResult:
-    """The payload stopped by the airbag ``bag`` on a rigid ground (integrated by
-    :func:`decel.cushions.grounded.drop`, the one integration of every cushion, with scipy's
-    DOP853, every mode change an event).
-
-    Parameters
-    ----------
-    mass : float
-        Payload mass [kg], > 0.
-    speed : float
-        Touchdown speed [m/s], > 0.
-    bag : Airbag, optional
-        The bag.
-    g : float, optional
-        Gravity [m/s^2].
-    gas : mapping, optional
-        ``gamma``, ``R`` [J/(kg K)], ``p_atm`` [Pa], ``T`` [K]; default :data:`AIR`.
-
-    Returns
-    -------
-    CushionResult
-        Peak force over weight (``inf`` if the bag bottoms out, compressed to 1 % of its
-        height), the largest compression [m] (when the payload stops, or the vented bag's
-        force peaks after it), and whether it bottomed out.
-
-    Examples
-    --------
-    >>> sealed = airbag(100.0, 6.0, Airbag(area=0.5, height=0.5))
-    >>> sealed.bottomed, round(sealed.stroke_used, 3) < 0.5
-    (False, True)
-    """
-    from decel.cushions.grounded import drop  # imported here: grounded imports this module
-
-    if not isinstance(bag, Airbag):
-        raise ValueError(f"bag: an Airbag; got {bag!r}")
-    return drop(bag, mass, speed, g=g, gas=gas).result

@@ -33,11 +33,11 @@ from scipy.optimize import brentq
 from decel import _validate as v
 from decel.analysis.ground import on_ground
 from decel.constants import G
-from decel.cushions.airbag import Airbag, airbag
+from decel.cushions.airbag import Airbag
 from decel.cushions.base import CushionResult
 from decel.cushions.bounds import linear_spring
 from decel.cushions.decelerator import decelerator
-from decel.cushions.grounded import ConstantForce, Spring, drop
+from decel.cushions.grounded import ConstantForce, Spring, airbag, drop
 from decel.cushions.pad import Pad, pad
 from decel.model.params import DropParams
 

@@ -87,7 +87,7 @@ from decel.model.laws import (
 from decel.model.layout import param_record
 from decel.model.params import DropParams
 
-__all__ = ["ConstantForce", "Spring", "GroundedDrop", "drop", "FABRIC_STIFFNESS",
+__all__ = ["ConstantForce", "Spring", "GroundedDrop", "drop", "airbag", "FABRIC_STIFFNESS",
            "CRUSH_STIFFNESS", "BOTTOM_SHARE"]
 
 FABRIC_STIFFNESS = 1.0e7  # a taut bag's fabric in extension [N/m]
@@ -586,3 +586,41 @@ def drop(cushion, mass: float, speed: float, *, container: DropParams | None = N
     return GroundedDrop(result=result, ground="rigid" if ground is None else ground.name,
                         sink=sink, crater=float(y[_P]), duration=t,
                         energy=MappingProxyType({k: float(x) for k, x in energy.items()}))
+
+
+def airbag(mass: float, speed: float, bag: Airbag | None = None, *, g: float = G,
+           gas=AIR) -> CushionResult:
+    """The payload stopped by the airbag ``bag`` on a rigid ground (integrated by
+    :func:`decel.cushions.grounded.drop`, the one integration of every cushion, with scipy's
+    DOP853, every mode change an event).
+
+    Parameters
+    ----------
+    mass : float
+        Payload mass [kg], > 0.
+    speed : float
+        Touchdown speed [m/s], > 0.
+    bag : Airbag or None, optional
+        The bag; None (default): ``Airbag()``.
+    g : float, optional
+        Gravity [m/s^2].
+    gas : mapping, optional
+        ``gamma``, ``R`` [J/(kg K)], ``p_atm`` [Pa], ``T`` [K]; default :data:`AIR`.
+
+    Returns
+    -------
+    CushionResult
+        Peak force over weight (``inf`` if the bag bottoms out, compressed to 1 % of its
+        height), the largest compression [m] (when the payload stops, or the vented bag's
+        force peaks after it), and whether it bottomed out.
+
+    Examples
+    --------
+    >>> sealed = airbag(100.0, 6.0, Airbag(area=0.5, height=0.5))
+    >>> sealed.bottomed, round(sealed.stroke_used, 3) < 0.5
+    (False, True)
+    """
+    bag = Airbag() if bag is None else bag
+    if not isinstance(bag, Airbag):
+        raise ValueError(f"bag: an Airbag; got {bag!r}")
+    return drop(bag, mass, speed, g=g, gas=gas).result

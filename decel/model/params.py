@@ -349,13 +349,7 @@ class DropParams:
         for name in ("a", "b", "c", "K", "A", "B", "Delta", "Ba", "alpha", "delta", "gap",
                      "c_wall"):
             v.nonnegative(name, getattr(self, name), UNITS[name])
-        try:
-            e_c = float(self.e_c)
-        except (TypeError, ValueError):
-            raise ValueError(
-                f"e_c [m] = {self.e_c!r}: must be a real number > 0 (or inf)") from None
-        if math.isnan(e_c) or e_c <= 0.0:
-            raise ValueError(f"e_c [m] = {self.e_c!r}: must be > 0 (or inf for no phase II)")
+        v.positive_or_inf("e_c", self.e_c, "m", "no phase II")
         v.choice("ground_law", self.ground_law, GROUND_LAWS)
         v.choice("wall_law", self.wall_law, WALL_LAWS)
         v.choice("suspension", self.suspension, tuple(SUSPENSIONS))
@@ -367,14 +361,7 @@ class DropParams:
         for name in ("water_drag", "soil_drag"):
             v.nonnegative(name, getattr(self, name), UNITS[name])
         v.in_range("hull_deadrise", self.hull_deadrise, 0.0, 0.5 * math.pi, "rad")
-        try:
-            lock = float(self.soil_lock)
-        except (TypeError, ValueError):
-            raise ValueError(f"soil_lock [m] = {self.soil_lock!r}: must be a real number > 0 "
-                             "(or inf)") from None
-        if math.isnan(lock) or lock <= 0.0:
-            raise ValueError(f"soil_lock [m] = {self.soil_lock!r}: must be > 0 (or inf for "
-                             "no compaction limit)")
+        v.positive_or_inf("soil_lock", self.soil_lock, "m", "no compaction limit")
         for name in ("liner_thickness", "liner_stress", "liner_area"):
             v.positive(name, getattr(self, name), UNITS[name])
         v.in_range("liner_densification", self.liner_densification, 1e-6, 1.0 - 1e-6, "-")

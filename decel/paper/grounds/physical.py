@@ -46,7 +46,8 @@ from decel.analysis.ground import (
 )
 from decel.model.equations import VARIANTS
 from decel.model.params import DropParams
-from decel.paper.grounds.calibration import PENALTY, compass_polish
+from decel.paper.grounds.calibration import _residuals as _relative  # one log residual
+from decel.paper.grounds.calibration import compass_polish
 from decel.paper.grounds.tables import TABLE_PEAK_G, default_base, peaks
 
 __all__ = ["PhysicalCalibration", "calibrate_physical", "SIGMA_BOUNDS", "STIFFNESS_BOUNDS"]
@@ -131,11 +132,6 @@ def _soil(name: str, x) -> SoilGround:
     s = SOILS[name]
     return SoilGround(name=name, strength=float(math.exp(x[0])),
                       stiffness=float(math.exp(x[1])), density=s.density, drag=s.drag)
-
-
-def _relative(peaks_g: np.ndarray, target: np.ndarray) -> np.ndarray:
-    r = np.log(peaks_g / target)
-    return np.where(np.isfinite(r), r, PENALTY)
 
 
 def _grid_task(args) -> np.ndarray:
