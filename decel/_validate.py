@@ -17,6 +17,16 @@ def _describe(name: str, unit: str, value: object) -> str:
     return f"{name}{unit_txt} = {value!r}"
 
 
+def _real(name: str, value: object, unit: str, need: str = "") -> float:
+    """``float(value)``, or a ValueError saying it must be a real number (``need``: what
+    else it must be, appended)."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{_describe(name, unit, value)}: must be a real number{need}"
+                         ) from None
+
+
 def finite(name: str, value: float, unit: str = "") -> float:
     """Return ``value`` as float, or raise ValueError if it is not a finite real number.
 
@@ -39,10 +49,7 @@ def finite(name: str, value: float, unit: str = "") -> float:
     ValueError
         If ``value`` is not a real number or is not finite.
     """
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{_describe(name, unit, value)}: must be a real number") from None
+    x = _real(name, value, unit)
     if not math.isfinite(x):
         raise ValueError(f"{_describe(name, unit, value)}: must be finite")
     return x
@@ -106,11 +113,7 @@ def positive_or_inf(name: str, value: float, unit: str = "", none: str = "none")
     >>> positive_or_inf("e_c", float("inf"), "m")
     inf
     """
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{_describe(name, unit, value)}: must be a real number > 0 (or inf "
-                         f"for {none})") from None
+    x = _real(name, value, unit, f" > 0 (or inf for {none})")
     if math.isnan(x) or x <= 0.0:
         raise ValueError(f"{_describe(name, unit, value)}: must be > 0 (or inf for {none})")
     return x

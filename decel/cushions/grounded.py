@@ -546,10 +546,8 @@ def drop(cushion, mass: float, speed: float, *, container: DropParams | None = N
         if name == "done" or (name == "stop" and not mode.crushing and law.force_rate(
                 y[_X] - y[_E], y[_XD] - y[_ED], y[_S], mode) <= 0.0):
             break
-        if name == "stop":
+        if name == "stop":  # still crushing: the compression ends with the crush
             mode.stopped = True
-            if mode.crushing:  # the crush goes on; the compression ends with it
-                continue
         elif name == "crush":
             mode.crushing = True
             y[_S] = y[_X] - y[_E] - law.F0 / law.k  # exactly on the plateau
@@ -568,7 +566,7 @@ def drop(cushion, mass: float, speed: float, *, container: DropParams | None = N
         elif name == "vent":
             mode.vent_open = True
     d = y[_X] - y[_E]
-    force, m_a = model.ground(y, mode)[:2] if kind != "rigid" else (0.0, 0.0)
+    m_a = model.ground(y, mode)[1] if kind != "rigid" else 0.0
     energy = {
         "initial": E0,
         "kinetic": 0.5 * m * y[_XD] ** 2 + (0.5 * (container.M + m_a) * y[_ED] ** 2
